@@ -1,0 +1,117 @@
+"""The image border: padding, and open chains when there is none.
+
+Without care, rings that reach the image border stop there: the cells that
+would close them do not exist.  The blog post pads the image with a constant
+that is outside.  That closes every ring, but a vertex between a border
+pixel and the padding is then interpolated towards a pixel that does not
+exist, off the image and off its grid edge.
+
+This library pads the *mask* instead: one ring of outside pixels all round.
+A vertex on a grid edge between a valid pixel and a padding pixel is put on
+the valid pixel's centre, so the closed rings run along the outermost pixel
+centres and never leave the image (the same rule applies next to NaN and
+masked pixels, see :func:`marching_squares.interpolation.edge_fraction`).
+The region they enclose is exactly the region that contourpy's
+``filled(iso, inf)`` covers.
+
+With ``pad=False`` the rings are computed the same way and then cut open at
+the border: the vertices that lie on padding edges are removed, which leaves
+the open chains that an unpadded marching squares would give, ending on the
+border grid edges.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["pad_outside", "split_at_border"]
+
+
+def pad_outside(inside) -> np.ndarray:
+    """Return the outside mask padded with one ring of outside pixels.
+
+    Parameters
+    ----------
+    inside : array_like of bool, shape (H, W)
+
+    Returns
+    -------
+    ndarray of uint8, shape (H + 2, W + 2)
+        1 where a pixel is outside (at or below iso, NaN, or padding).
+
+    Examples
+    --------
+    >>> pad_outside([[True]])
+    array([[1, 1, 1],
+           [1, 0, 1],
+           [1, 1, 1]], dtype=uint8)
+    """
+    inside = np.asarray(inside, dtype=bool)
+    height, width = inside.shape
+    outside = np.ones((height + 2, width + 2), dtype=np.uint8)
+    np.logical_not(inside, out=outside[1:-1, 1:-1].view(bool))
+    return outside
+
+
+def split_at_border(offsets, on_border):
+    """Cut closed rings open where they run along the padding.
+
+    Parameters
+    ----------
+    offsets : ndarray of int, shape (R + 1,)
+        Ring boundaries of vertices stored ring after ring.
+    on_border : ndarray of bool, shape (N,)
+        True for vertices on a grid edge to a padding pixel.
+
+    Returns
+    -------
+    index : ndarray of int64, shape (M,)
+        Positions of the kept vertices, chain after chain.
+    new_offsets : ndarray of int64, shape (C + 1,)
+        Chain boundaries in `index`.
+    closed : ndarray of bool, shape (C,)
+        True for rings that never touched the border (kept whole).
+
+    Notes
+    -----
+    Each ring that touches the border is first rotated to start just after
+    its first border vertex, so that no run of kept vertices wraps around
+    the ring's end; every maximal run of kept vertices is then one open
+    chain.
+
+    Examples
+    --------
+    >>> index, offs, closed = split_at_border(np.array([0, 6]),
+    ...     np.array([False, True, True, False, False, False]))
+    >>> index.tolist(), offs.tolist(), closed.tolist()
+    ([3, 4, 5, 0], [0, 4], [False])
+    """
+    offsets = np.asarray(offsets, dtype=np.int64)
+    on_border = np.asarray(on_border, dtype=bool)
+    n = on_border.size
+    starts, lengths = offsets[:-1], np.diff(offsets)
+    ring = np.repeat(np.arange(lengths.size), lengths)
+    # First border vertex of each ring (its length if there is none).
+    local = np.arange(n) - starts[ring]
+    border_positions = np.flatnonzero(on_border)  # sorted, so grouped by ring
+    border_rings = ring[border_positions]
+    is_first = np.diff(border_rings, prepend=-1) != 0
+    first = np.zeros(lengths.size, dtype=np.int64)
+    first[border_rings[is_first]] = local[border_positions[is_first]]
+    touches = np.zeros(lengths.size, dtype=bool)
+    touches[border_rings] = True
+    shift = np.where(touches, first + 1, 0)
+    # Rotate: the new position j of ring k holds the old local index
+    # (j + shift_k) mod L_k.
+    rotated = starts[ring] + (local + shift[ring]) % lengths[ring]
+    border = on_border[rotated]
+    keep = ~border
+    is_start = np.zeros(n, dtype=bool)
+    is_start[starts[lengths > 0]] = True
+    previous_border = np.concatenate([[True], border[:-1]])
+    chain_start = keep & (is_start | previous_border)
+    index = rotated[keep]
+    new_starts = np.flatnonzero(chain_start[keep])
+    new_offsets = np.append(new_starts, index.size).astype(np.int64)
+    closed = ~touches[ring[rotated[chain_start]]]
+    return index.astype(np.int64), new_offsets, closed

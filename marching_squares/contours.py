@@ -1,0 +1,195 @@
+"""The result type of :func:`marching_squares.marching_squares`."""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["Contours"]
+
+
+def _frozen(array, dtype) -> np.ndarray:
+    out = np.ascontiguousarray(array, dtype=dtype)
+    if out is array:
+        out = out.view()
+    out.flags.writeable = False
+    return out
+
+
+class Contours:
+    """Polygons extracted from an image by marching squares.
+
+    Instances are immutable: every array is read-only.  Build them with
+    :func:`marching_squares.marching_squares`.
+
+    Attributes
+    ----------
+    vertices : ndarray of float64, shape (N, 2)
+        Vertex positions as (x, y) = (column, row); pixel centres are at
+        integer coordinates.  The vertices are stored ring after ring.
+    offsets : ndarray of int64, shape (R + 1,)
+        Ring ``k`` is ``vertices[offsets[k]:offsets[k + 1]]``.
+    polygons : list of ndarray of int64
+        The vertex indices of each ring, in order; a ring does not repeat
+        its first vertex.
+    closed : ndarray of bool, shape (R,)
+        Whether each ring is closed (all True with ``pad=True``); open chains
+        start and end on the image border.
+    vertex_pixels : ndarray of int64, shape (N, 2)
+        The two flat pixel indices (``row * W + column``) of the input image
+        that each vertex lies between, the smaller first.  A vertex that
+        closes a ring along the border, or next to a missing pixel, lies on a
+        pixel centre: both entries are that pixel.
+    cases : ndarray of uint8, shape (H - 1, W - 1)
+        The case number of every cell of the dual grid (saddles are 5 and
+        10 whatever the rule).
+    iso : float
+        The iso value.
+    shape : (int, int)
+        Shape (H, W) of the input image.
+    saddle : str
+        The saddle rule used.
+
+    Notes
+    -----
+    The polygon contract: rings do not repeat their first vertex and have no
+    two consecutive coincident vertices; closed rings have at least three
+    distinct vertices.  The inside (values > iso) lies on the left of every
+    edge in the (x, y) frame, so outer boundaries have positive signed area
+    and holes negative (counter-clockwise and clockwise with the y axis
+    pointing up; drawn with row 0 at the top, as images usually are, they
+    appear the other way round).
+    """
+
+    __slots__ = (
+        "_vertices",
+        "_offsets",
+        "_closed",
+        "_vertex_pixels",
+        "_cases",
+        "_iso",
+        "_shape",
+        "_saddle",
+        "_cache",
+    )
+
+    def __init__(self, vertices, offsets, closed, vertex_pixels, cases, iso, shape, saddle):
+        vertices = _frozen(vertices, np.float64).reshape(-1, 2)
+        offsets = _frozen(offsets, np.int64)
+        closed = _frozen(closed, bool)
+        vertex_pixels = _frozen(vertex_pixels, np.int64).reshape(-1, 2)
+        if offsets.ndim != 1 or offsets.size < 1 or offsets[0] != 0:
+            raise ValueError("offsets must be a 1-D array starting at 0")
+        if offsets[-1] != len(vertices) or np.any(np.diff(offsets) < 0):
+            raise ValueError(
+                f"offsets must be non-decreasing and end at the vertex count "
+                f"({len(vertices)}), got last offset {offsets[-1]}"
+            )
+        if closed.shape != (offsets.size - 1,):
+            raise ValueError(
+                f"closed must have one entry per ring ({offsets.size - 1}), got {closed.shape}"
+            )
+        if vertex_pixels.shape != vertices.shape:
+            raise ValueError(
+                f"vertex_pixels must have shape {vertices.shape}, got {vertex_pixels.shape}"
+            )
+        setter = object.__setattr__
+        setter(self, "_vertices", vertices)
+        setter(self, "_offsets", offsets)
+        setter(self, "_closed", closed)
+        setter(self, "_vertex_pixels", vertex_pixels)
+        setter(self, "_cases", _frozen(cases, np.uint8))
+        setter(self, "_iso", float(iso))
+        setter(self, "_shape", (int(shape[0]), int(shape[1])))
+        setter(self, "_saddle", str(saddle))
+        setter(self, "_cache", {})
+
+    def __setattr__(self, name, value):
+        raise AttributeError(f"Contours is immutable; cannot set {name!r}")
+
+    @classmethod
+    def empty(cls, shape, iso, saddle="mean", cases=None) -> Contours:
+        """Contours with no ring, for an image of the given shape."""
+        height, width = shape
+        if cases is None:
+            cases = np.full((max(height - 1, 0), max(width - 1, 0)), 15, dtype=np.uint8)
+        return cls(
+            np.zeros((0, 2)), np.zeros(1, np.int64), np.zeros(0, bool),
+            np.zeros((0, 2), np.int64), cases, iso, shape, saddle,
+        )
+
+    # -- arrays ----------------------------------------------------------
+    vertices = property(lambda self: self._vertices, doc="Vertex positions (N, 2) as (x, y).")
+    offsets = property(lambda self: self._offsets, doc="Ring boundaries (R + 1,).")
+    closed = property(lambda self: self._closed, doc="Whether each ring is closed (R,).")
+    vertex_pixels = property(
+        lambda self: self._vertex_pixels, doc="Flat pixel indices each vertex lies between."
+    )
+    cases = property(lambda self: self._cases, doc="Case number of every cell.")
+    iso = property(lambda self: self._iso, doc="The iso value.")
+    shape = property(lambda self: self._shape, doc="Shape (H, W) of the input image.")
+    saddle = property(lambda self: self._saddle, doc="The saddle rule used.")
+
+    @property
+    def polygons(self) -> list[np.ndarray]:
+        """Vertex indices of each ring, in order (a list of int64 arrays)."""
+        if "polygons" not in self._cache:
+            indices = np.arange(len(self._vertices), dtype=np.int64)
+            indices.flags.writeable = False
+            self._cache["polygons"] = np.split(indices, self._offsets[1:-1])
+        return list(self._cache["polygons"])
+
+    def rings(self) -> list[np.ndarray]:
+        """Coordinates of each ring: a list of (K, 2) arrays of (x, y)."""
+        return np.split(self._vertices, self._offsets[1:-1]) if len(self) else []
+
+    def ring_lengths(self) -> np.ndarray:
+        """Number of vertices of each ring."""
+        return np.diff(self._offsets)
+
+    def ring_index(self) -> np.ndarray:
+        """The ring of each vertex, shape (N,)."""
+        return np.repeat(np.arange(len(self)), self.ring_lengths())
+
+    def signed_areas(self) -> np.ndarray:
+        """Signed area of each ring by the shoelace formula, shape (R,).
+
+        Positive for outer boundaries, negative for holes.  An open chain is
+        measured as if closed by the segment from its last vertex back to its
+        first.
+        """
+        if len(self) == 0:
+            return np.zeros(0)
+        x, y = self._vertices[:, 0], self._vertices[:, 1]
+        following = np.arange(1, len(x) + 1)
+        following[self._offsets[1:] - 1] = self._offsets[:-1]
+        cross = x * y[following] - x[following] * y
+        return 0.5 * np.add.reduceat(cross, self._offsets[:-1])
+
+    # -- container protocol ---------------------------------------------
+    def __len__(self) -> int:
+        return self._offsets.size - 1
+
+    def __iter__(self):
+        return iter(self.rings())
+
+    def __getitem__(self, index) -> np.ndarray:
+        """Coordinates (K, 2) of ring `index`."""
+        count = len(self)
+        k = int(index)
+        if not -count <= k < count:
+            raise IndexError(f"ring index {index} out of range for {count} rings")
+        k %= count
+        return self._vertices[self._offsets[k] : self._offsets[k + 1]]
+
+    def __repr__(self) -> str:
+        n_open = int((~self._closed).sum())
+        parts = [
+            f"{len(self)} rings",
+            f"{len(self._vertices)} vertices",
+        ]
+        if n_open:
+            parts.append(f"{n_open} open")
+        return (
+            f"<Contours: {', '.join(parts)}; iso={self._iso:g}, "
+            f"image shape {self._shape}, saddle={self._saddle!r}>"
+        )

@@ -1,0 +1,147 @@
+"""Step 5 of the method: glue the oriented edges into rings.
+
+Every vertex of marching squares lies on one grid edge, and (with the image
+padded, see :mod:`marching_squares.border`) exactly one oriented edge leaves
+it and exactly one arrives.  So the edges define a *successor array*:
+``successor[i]`` is the vertex that follows vertex ``i``.  The rings are the
+cycles of that array, and finding them needs no search at all.
+
+The blog post instead grows each polygon by scanning the list of remaining
+edges for one that fits, which costs O(E^2) for E edges.  Here the cycles
+are walked by SciPy's compiled depth-first traversal in O(E).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import depth_first_order
+
+__all__ = ["glue_rings", "successors_from_edges"]
+
+
+def successors_from_edges(edge_from, edge_to, n_vertices: int) -> np.ndarray:
+    """Build the successor array from a list of oriented edges.
+
+    Parameters
+    ----------
+    edge_from, edge_to : array_like of int, shape (E,)
+        Vertex ids of each edge's tail and head.
+    n_vertices : int
+        Number of vertices.
+
+    Returns
+    -------
+    successor : ndarray of int64, shape (n_vertices,)
+        The head of the edge leaving each vertex, -1 where none leaves.
+
+    Raises
+    ------
+    ValueError
+        If a vertex has two outgoing or two incoming edges (the edges do not
+        form disjoint chains).
+
+    Examples
+    --------
+    >>> successors_from_edges([0, 1, 2], [1, 2, 0], 3)
+    array([1, 2, 0])
+    """
+    edge_from = np.asarray(edge_from, dtype=np.int64)
+    edge_to = np.asarray(edge_to, dtype=np.int64)
+    if np.bincount(edge_from, minlength=n_vertices).max(initial=0) > 1:
+        raise ValueError("a vertex has more than one outgoing edge")
+    if np.bincount(edge_to, minlength=n_vertices).max(initial=0) > 1:
+        raise ValueError("a vertex has more than one incoming edge")
+    successor = np.full(n_vertices, -1, dtype=np.int64)
+    successor[edge_from] = edge_to
+    return successor
+
+
+def glue_rings(successor):
+    """Order vertices ring by ring by following a successor array.
+
+    Parameters
+    ----------
+    successor : array_like of int, shape (N,)
+        ``successor[i]`` is the vertex after vertex ``i``, or -1 where a
+        chain ends.  Every vertex has at most one predecessor.
+
+    Returns
+    -------
+    order : ndarray of int64, shape (N,)
+        All vertices, ring after ring, each ring in the order of its edges.
+    offsets : ndarray of int64, shape (R + 1,)
+        Ring k is ``order[offsets[k]:offsets[k + 1]]``.
+    closed : ndarray of bool, shape (R,)
+        True for cycles; False for open chains, which start at a vertex
+        without a predecessor and end at one without a successor.
+
+    Raises
+    ------
+    ValueError
+        If `successor` is not 1-D, has ids out of range, or gives a vertex
+        two predecessors.
+
+    Notes
+    -----
+    The traversal is a single call of
+    :func:`scipy.sparse.csgraph.depth_first_order` on the graph of the
+    successor edges plus a "spine" of auxiliary nodes: spine node k points
+    first at the k-th start candidate (chain heads first, then every vertex
+    in index order) and then at spine node k + 1.  Depth-first search from
+    spine node 0 therefore walks each chain from its head and each cycle
+    from its smallest vertex, completely, before it moves on.  Every node is
+    scanned a bounded number of times, so the cost is O(N).
+
+    Examples
+    --------
+    >>> order, offsets, closed = glue_rings([2, 0, 1, -1, 5, 3])
+    >>> order.tolist(), offsets.tolist(), closed.tolist()
+    ([4, 5, 3, 0, 2, 1], [0, 3, 6], [False, True])
+    """
+    successor = np.asarray(successor, dtype=np.int64)
+    if successor.ndim != 1:
+        raise ValueError(f"successor must be 1-D, got shape {successor.shape}")
+    n = successor.size
+    if n == 0:
+        return np.zeros(0, np.int64), np.zeros(1, np.int64), np.zeros(0, bool)
+    if successor.min() < -1 or successor.max() >= n:
+        raise ValueError(f"successor ids must lie in [-1, {n}), got {successor.min()}..{successor.max()}")
+    has_next = successor >= 0
+    incoming = np.bincount(successor[has_next], minlength=n)
+    if incoming.max(initial=0) > 1:
+        raise ValueError("successor gives a vertex more than one predecessor")
+    heads = np.flatnonzero(incoming == 0)  # chain heads (none for pure cycles)
+
+    # Graph: real nodes 0..n-1 (one edge each: to their successor, or none),
+    # spine nodes n..n+m-1 (two edges each: a start candidate, the next spine).
+    candidates = np.concatenate([heads, np.arange(n, dtype=np.int64)])
+    m = candidates.size
+    spine = n + np.arange(m, dtype=np.int64)
+    real_targets = successor[has_next]
+    spine_targets = np.empty(2 * m, dtype=np.int64)
+    spine_targets[0::2] = candidates
+    spine_targets[1::2] = spine + 1
+    spine_targets = spine_targets[:-1]  # the last spine node has no next
+    indices = np.concatenate([real_targets, spine_targets]).astype(np.int32)
+    degree = np.concatenate([has_next.astype(np.int64), np.full(m, 2, np.int64)])
+    degree[-1] = 1
+    indptr = np.zeros(n + m + 1, dtype=np.int64)
+    np.cumsum(degree, out=indptr[1:])
+    graph = csr_matrix(
+        (np.ones(indices.size, dtype=np.int8), indices, indptr.astype(np.int32)),
+        shape=(n + m, n + m),
+    )
+    nodes, predecessors = depth_first_order(graph, n, directed=True, return_predecessors=True)
+    # Keep the real nodes; a ring starts wherever the predecessor is a spine node.
+    nodes = nodes[nodes < n]
+    starts = np.flatnonzero(predecessors[nodes] >= n)
+    order = nodes.astype(np.int64)
+    offsets = np.append(starts, n).astype(np.int64)
+    last = order[offsets[1:] - 1]
+    closed = successor[last] >= 0
+    # Invariant of the traversal: consecutive vertices follow the successor,
+    # and a closed ring's last vertex leads back to its first.
+    if np.any(successor[last[closed]] != order[offsets[:-1][closed]]):
+        raise RuntimeError("ring traversal failed: a ring does not close on itself")
+    return order, offsets, closed
