@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["pad_outside", "split_at_border"]
+__all__ = ["pad_outside", "padded_inside", "split_at_border"]
 
 
 def pad_outside(inside) -> np.ndarray:
@@ -51,6 +51,44 @@ def pad_outside(inside) -> np.ndarray:
     outside = np.ones((height + 2, width + 2), dtype=np.uint8)
     np.logical_not(inside, out=outside[1:-1, 1:-1].view(bool))
     return outside
+
+
+def padded_inside(values, iso, invalid=None) -> np.ndarray:
+    """Threshold straight into a mask padded with one ring of outside pixels.
+
+    This is the first pass of the kernel: the comparison ``values > iso``
+    writes into the middle of a zero-bordered buffer, so padding costs no
+    extra pass over the image.
+
+    Parameters
+    ----------
+    values : ndarray, shape (H, W)
+        Checked real data.
+    iso : float
+        The iso value.
+    invalid : ndarray of bool, shape (H, W), optional
+        Pixels to treat as missing (outside).
+
+    Returns
+    -------
+    ndarray of uint8, shape (H + 2, W + 2)
+        1 where a pixel is inside, 0 outside and on the padding.
+
+    Examples
+    --------
+    >>> padded_inside(np.array([[0.0, 2.0]]), 1.0)
+    array([[0, 0, 0, 0],
+           [0, 0, 1, 0],
+           [0, 0, 0, 0]], dtype=uint8)
+    """
+    height, width = values.shape
+    inside = np.zeros((height + 2, width + 2), dtype=np.uint8)
+    middle = inside[1:-1, 1:-1].view(bool)
+    # A float64 scalar makes every dtype compare in float64 (see threshold).
+    np.greater(values, np.float64(iso), out=middle)
+    if invalid is not None:
+        middle &= ~invalid
+    return inside
 
 
 def split_at_border(offsets, on_border):

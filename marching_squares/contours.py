@@ -76,7 +76,12 @@ class Contours:
         vertices = _frozen(vertices, np.float64).reshape(-1, 2)
         offsets = _frozen(offsets, np.int64)
         closed = _frozen(closed, bool)
-        vertex_pixels = _frozen(vertex_pixels, np.int64).reshape(-1, 2)
+        # vertex_pixels and cases may be given as callables that build them
+        # on first access (the kernel does not need them itself).
+        if not callable(vertex_pixels):
+            vertex_pixels = _frozen(vertex_pixels, np.int64).reshape(-1, 2)
+        if not callable(cases):
+            cases = _frozen(cases, np.uint8)
         if offsets.ndim != 1 or offsets.size < 1 or offsets[0] != 0:
             raise ValueError("offsets must be a 1-D array starting at 0")
         if offsets[-1] != len(vertices) or np.any(np.diff(offsets) < 0):
@@ -88,7 +93,7 @@ class Contours:
             raise ValueError(
                 f"closed must have one entry per ring ({offsets.size - 1}), got {closed.shape}"
             )
-        if vertex_pixels.shape != vertices.shape:
+        if not callable(vertex_pixels) and vertex_pixels.shape != vertices.shape:
             raise ValueError(
                 f"vertex_pixels must have shape {vertices.shape}, got {vertex_pixels.shape}"
             )
@@ -97,7 +102,7 @@ class Contours:
         setter(self, "_offsets", offsets)
         setter(self, "_closed", closed)
         setter(self, "_vertex_pixels", vertex_pixels)
-        setter(self, "_cases", _frozen(cases, np.uint8))
+        setter(self, "_cases", cases)
         setter(self, "_iso", float(iso))
         setter(self, "_shape", (int(shape[0]), int(shape[1])))
         setter(self, "_saddle", str(saddle))
@@ -121,10 +126,19 @@ class Contours:
     vertices = property(lambda self: self._vertices, doc="Vertex positions (N, 2) as (x, y).")
     offsets = property(lambda self: self._offsets, doc="Ring boundaries (R + 1,).")
     closed = property(lambda self: self._closed, doc="Whether each ring is closed (R,).")
-    vertex_pixels = property(
-        lambda self: self._vertex_pixels, doc="Flat pixel indices each vertex lies between."
-    )
-    cases = property(lambda self: self._cases, doc="Case number of every cell.")
+    @property
+    def vertex_pixels(self) -> np.ndarray:
+        """The two flat pixel indices that each vertex lies between, (N, 2)."""
+        if callable(self._vertex_pixels):
+            object.__setattr__(self, "_vertex_pixels", _frozen(self._vertex_pixels(), np.int64))
+        return self._vertex_pixels
+
+    @property
+    def cases(self) -> np.ndarray:
+        """The case number of every cell, (H - 1, W - 1) uint8."""
+        if callable(self._cases):
+            object.__setattr__(self, "_cases", _frozen(self._cases(), np.uint8))
+        return self._cases
     iso = property(lambda self: self._iso, doc="The iso value.")
     shape = property(lambda self: self._shape, doc="Shape (H, W) of the input image.")
     saddle = property(lambda self: self._saddle, doc="The saddle rule used.")

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["cell_cases", "cases_from_outside", "cell_corner_pixels"]
+__all__ = ["cell_cases", "cases_from_outside", "crossed_cells", "cases_at", "cell_corner_pixels"]
 
 
 def cases_from_outside(outside: np.ndarray) -> np.ndarray:
@@ -36,6 +36,76 @@ def cases_from_outside(outside: np.ndarray) -> np.ndarray:
     cases |= shifted
     cases |= outside[1:, :-1]  # A
     return cases
+
+
+def crossed_cells(inside: np.ndarray) -> np.ndarray:
+    """The cells that the contour crosses: not all four corners alike.
+
+    Parameters
+    ----------
+    inside : ndarray of uint8, shape (H, W)
+        1 where a pixel is inside, 0 elsewhere (a padded mask in the kernel).
+
+    Returns
+    -------
+    ndarray of int64
+        Each crossed cell as the flat pixel index ``r * W + c`` of its corner
+        D = (r, c), in increasing order.  Its other corners are then at
+        ``+ 1`` (C), ``+ W`` (A) and ``+ W + 1`` (B).
+
+    Notes
+    -----
+    A cell is crossed when its top side, its bottom side or its left side
+    joins an inside and an outside pixel: if none does, all four corners
+    agree.  That is three XORs of shifted views OR-ed together, written into
+    a buffer with the pixel grid's row stride so that the positions
+    ``flatnonzero`` returns are already pixel indices.  The buffer holds only
+    0 and 1, so it is scanned as a boolean array (NumPy's fastest
+    ``nonzero``).
+
+    Examples
+    --------
+    >>> crossed_cells(np.array([[1, 0, 0], [0, 0, 0]], dtype=np.uint8))
+    array([0])
+    """
+    height, width = inside.shape
+    across = inside[:, :-1] ^ inside[:, 1:]  # horizontal grid edges crossed
+    crossed = np.empty((height - 1, width), dtype=np.uint8)
+    crossed[:, -1] = 0  # no cell starts in the last column
+    np.bitwise_or(across[:-1], across[1:], out=crossed[:, :-1])  # top or bottom
+    left = np.bitwise_xor(inside[:-1, :-1], inside[1:, :-1], out=across[:-1])  # reuse
+    crossed[:, :-1] |= left  # left side
+    return np.flatnonzero(crossed.view(bool))
+
+
+def cases_at(inside: np.ndarray, cells: np.ndarray) -> np.ndarray:
+    """Case numbers of the given cells, gathered from their four corners.
+
+    Parameters
+    ----------
+    inside : ndarray of uint8, shape (H, W)
+        1 where a pixel is inside.
+    cells : ndarray of int
+        Flat pixel indices of the cells' D corners (see :func:`crossed_cells`).
+
+    Returns
+    -------
+    ndarray of uint8
+
+    Examples
+    --------
+    >>> cases_at(np.array([[1, 0], [0, 0]], dtype=np.uint8), np.array([0]))
+    array([7], dtype=uint8)
+    """
+    flat = inside.reshape(-1)
+    width = inside.shape[1]
+    inside_weight = (
+        flat[cells + width]  # A = 1
+        + (flat[cells + width + 1] << 1)  # B = 2
+        + (flat[cells + 1] << 2)  # C = 4
+        + (flat[cells] << 3)  # D = 8
+    )
+    return np.uint8(15) - inside_weight
 
 
 def cell_cases(inside) -> np.ndarray:

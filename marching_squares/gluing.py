@@ -17,7 +17,7 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import depth_first_order
 
-__all__ = ["glue_rings", "successors_from_edges"]
+__all__ = ["glue_rings", "successors_from_edges", "link_cell_edges"]
 
 
 def successors_from_edges(edge_from, edge_to, n_vertices: int) -> np.ndarray:
@@ -106,12 +106,17 @@ def glue_rings(successor):
     if n == 0:
         return np.zeros(0, np.int64), np.zeros(1, np.int64), np.zeros(0, bool)
     if successor.min() < -1 or successor.max() >= n:
-        raise ValueError(f"successor ids must lie in [-1, {n}), got {successor.min()}..{successor.max()}")
+        raise ValueError(
+            f"successor ids must lie in [-1, {n}), got {successor.min()}..{successor.max()}"
+        )
     has_next = successor >= 0
     incoming = np.bincount(successor[has_next], minlength=n)
     if incoming.max(initial=0) > 1:
         raise ValueError("successor gives a vertex more than one predecessor")
     heads = np.flatnonzero(incoming == 0)  # chain heads (none for pure cycles)
+    if heads.size == 0:
+        order, offsets = _glue_cycles(successor)
+        return order, offsets, np.ones(offsets.size - 1, dtype=bool)
 
     # Graph: real nodes 0..n-1 (one edge each: to their successor, or none),
     # spine nodes n..n+m-1 (two edges each: a start candidate, the next spine).
@@ -145,3 +150,92 @@ def glue_rings(successor):
     if np.any(successor[last[closed]] != order[offsets[:-1][closed]]):
         raise RuntimeError("ring traversal failed: a ring does not close on itself")
     return order, offsets, closed
+
+
+def _glue_cycles(successor: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`glue_rings` for a permutation (every ring closed).
+
+    Each vertex gets two edges, first to its successor and then to the next
+    vertex by index; depth-first search from vertex 0 then walks each cycle
+    completely before the index edges lead it to the next unvisited vertex.
+    """
+    n = successor.size
+    indices = np.empty(2 * n, dtype=np.int32)
+    indices[0::2] = successor
+    indices[1::2] = np.arange(1, n + 1, dtype=np.int32)
+    indices[-1] = 0  # the last vertex has no next; vertex 0 is visited first
+    indptr = np.arange(0, 2 * n + 1, 2, dtype=np.int32)
+    graph = csr_matrix((np.ones(2 * n), indices, indptr), shape=(n, n))
+    order = depth_first_order(graph, 0, directed=True, return_predecessors=False)
+    if order.size != n:  # pragma: no cover - guaranteed by the index edges
+        raise RuntimeError("ring traversal failed: not every vertex was reached")
+    # A new ring starts wherever the next vertex is not the successor.
+    breaks = np.flatnonzero(successor[order[:-1]] != order[1:]) + 1
+    offsets = np.concatenate([[0], breaks, [n]]).astype(np.int64)
+    # Invariant: every ring closes on itself.
+    if np.any(successor[order[offsets[1:] - 1]] != order[offsets[:-1]]):
+        raise RuntimeError("ring traversal failed: a ring does not close on itself")
+    return order.astype(np.int64), offsets
+
+
+def link_cell_edges(cells, kase, from_side, to_side, saddle_at, second_from, second_to, width):
+    """Successor array of the oriented edges of the crossed cells.
+
+    The edges are numbered slot 0 of every crossed cell (in cell order),
+    then slot 1 of every saddle cell.  An edge that ends on a side of its
+    cell continues in the neighbouring cell across that side, with the edge
+    that starts on the opposite side.  That is slot 0 of the neighbour,
+    unless the neighbour is a saddle whose slot 0 starts elsewhere.
+
+    Parameters
+    ----------
+    cells : ndarray of int64, shape (K,)
+        Sorted flat pixel indices of the crossed cells' D corners in a
+        padded grid of row length `width`.
+    kase : ndarray of uint8, shape (K,)
+        Their cases.
+    from_side, to_side : ndarray, shape (K,)
+        Sides of slot 0.
+    saddle_at : ndarray of int64, shape (S,)
+        Positions (into `cells`) of the saddle cells.
+    second_from, second_to : ndarray, shape (S,)
+        Sides of the saddle cells' slot 1.
+    width : int
+        Row length of the padded pixel grid.
+
+    Returns
+    -------
+    successor : ndarray of int64, shape (K + S,)
+
+    Notes
+    -----
+    A step left or right lands on the previous or next crossed cell in
+    sorted order, so only steps up or down need a lookup: a dense rank
+    table when many cells are crossed, a binary search when few are.
+    """
+    n_cells = cells.size
+    own = np.concatenate([np.arange(n_cells), saddle_at])  # cell rank of each edge
+    cell_of = cells[own]
+    ends = np.concatenate([to_side, second_to]).astype(np.intp)
+    # bottom, right, top, left
+    step = np.array([width, 1, -width, -1], dtype=np.int64)
+    rank_step = np.array([0, 1, 0, -1], dtype=np.int64)
+    successor = own + rank_step[ends]
+    vertical = np.flatnonzero((ends & 1) == 0)  # bottom or top
+    targets = cell_of[vertical] + step[ends[vertical]]
+    total = int(cells[-1]) + 1
+    if n_cells * 16 < total:
+        successor[vertical] = np.searchsorted(cells, targets)
+    else:
+        rank = np.empty(total, dtype=np.int32)
+        rank[cells] = np.arange(n_cells, dtype=np.int32)
+        successor[vertical] = rank[targets]
+    if saddle_at.size:
+        saddle_rank = np.full(n_cells, -1, dtype=np.int64)
+        saddle_rank[saddle_at] = np.arange(saddle_at.size)
+        into_saddle = np.flatnonzero(saddle_rank[successor] >= 0)
+        target = successor[into_saddle]
+        entry = (ends[into_saddle] + 2) & 3  # the opposite side
+        second = from_side[target] != entry
+        successor[into_saddle[second]] = n_cells + saddle_rank[target[second]]
+    return successor

@@ -7,14 +7,12 @@ import numpy as np
 from . import case_table
 from ._options import SaddleRule, as_option
 from ._validation import as_image, as_iso
-from .border import pad_outside, split_at_border
-from .case_table import BOTTOM, RIGHT, TOP
+from .border import padded_inside, split_at_border
 from .contours import Contours
-from .dual_grid import cases_from_outside
-from .gluing import glue_rings
+from .dual_grid import cases_at, cell_cases, crossed_cells
+from .gluing import glue_rings, link_cell_edges
 from .interpolation import edge_fraction
 from .saddles import resolve_saddles
-from .threshold import _inside
 
 __all__ = ["marching_squares"]
 
@@ -116,153 +114,207 @@ def marching_squares(image, iso, *, interpolate=True, pad=True, saddle="mean") -
     values = np.ascontiguousarray(values)
     flat_values = values.reshape(-1)
 
-    # Step 1: threshold, and pad the (outside) mask with one ring of outside.
-    outside = pad_outside(_inside(values, iso, invalid))
+    # Step 1: threshold into a mask padded with one ring of outside pixels.
+    inside = padded_inside(values, iso, invalid)
     padded_width = width + 2
+    flat_inside = inside.reshape(-1)
+    real_inside = inside[1:-1, 1:-1].view(bool)
+    lazy_cases = _LazyCases(real_inside)
 
-    # Step 2: case numbers of the padded dual grid; the real cells are inside.
-    padded_cases = cases_from_outside(outside)
-    cases = padded_cases[1:-1, 1:-1].copy()
-    cell_width = width + 1  # cells per row of the padded dual grid
-    flat_cases = padded_cases.reshape(-1)
-    # Cells crossed by the contour: case 1..14 (uint8 wraps 0 to 255).
-    cells = np.flatnonzero((flat_cases - np.uint8(1)) < 14)
+    # Step 2: the dual grid.  Only the crossed cells are needed, named by
+    # the padded flat index of their upper-left corner D.
+    cells = crossed_cells(inside)
     if cells.size == 0:
-        return Contours.empty(values.shape, iso, rule.value, cases)
-    kase = flat_cases[cells]
+        return Contours.empty(values.shape, iso, rule.value, lazy_cases)
+    kase = cases_at(inside, cells)
 
     # Saddles: decide cases 5 and 10 from the corner values.  Saddle cells
     # never touch the padding, so all four corners are real pixels.
     saddle_at = np.flatnonzero((kase == 5) | (kase == 10))
     joined = np.zeros(cells.size, dtype=np.uint8)
     if saddle_at.size:
-        cell_row, cell_col = np.divmod(cells[saddle_at], cell_width)
-        upper_left = (cell_row - 1) * width + (cell_col - 1)  # pixel D, unpadded
-        corner = {
-            "A": upper_left + width, "B": upper_left + width + 1,
-            "C": upper_left + 1, "D": upper_left,
-        }
-        corner_values = {}
-        for name, flat in corner.items():
+        row, col = np.divmod(cells[saddle_at], padded_width)
+        corner_d = (row - 1) * width + (col - 1)  # unpadded flat index of D
+        corner = [corner_d + width, corner_d + width + 1, corner_d + 1, corner_d]  # A B C D
+        corner_values = []
+        for flat in corner:
             vals = flat_values[flat].astype(np.float64)
             if invalid is not None:
                 vals[invalid.reshape(-1)[flat]] = np.nan
-            corner_values[name] = vals
-        joined[saddle_at] = resolve_saddles(
-            kase[saddle_at], corner_values["A"], corner_values["B"],
-            corner_values["C"], corner_values["D"], iso, rule,
-        )
+            corner_values.append(vals)
+        joined[saddle_at] = resolve_saddles(kase[saddle_at], *corner_values, iso, rule)
 
-    # Step 3: oriented edges from the case table.  Slot 0 of every crossed
+    # Step 3: oriented edges from the case table: slot 0 of every crossed
     # cell, then slot 1 of the saddle cells.
     from_side = _FROM_SIDE[kase, joined, 0]
     to_side = _TO_SIDE[kase, joined, 0]
-    seg_cell = np.concatenate([cells, cells[saddle_at]])
-    seg_from = np.concatenate([from_side, _FROM_SIDE[kase[saddle_at], joined[saddle_at], 1]])
-    seg_to = np.concatenate([to_side, _TO_SIDE[kase[saddle_at], joined[saddle_at], 1]])
+    saddle_kase, saddle_joined = kase[saddle_at], joined[saddle_at]
+    second_from = _FROM_SIDE[saddle_kase, saddle_joined, 1]
+    second_to = _TO_SIDE[saddle_kase, saddle_joined, 1]
 
-    # Step 3b: link each edge to the edge that leaves the grid edge it ends
-    # on.  That edge lives in the neighbouring cell across its end side and
-    # starts on the opposite side, in slot 0 unless the neighbour is a saddle
-    # whose slot 0 starts elsewhere.
-    step = np.array([cell_width, 1, -cell_width, -1])  # bottom, right, top, left
-    neighbour = seg_cell + step[seg_to]
-    entry_side = (seg_to + 2) % 4
-    rank = np.empty(flat_cases.size, dtype=np.int64)
-    rank[cells] = np.arange(cells.size)
-    successor = rank[neighbour]
-    if saddle_at.size:
-        saddle_rank = np.full(cells.size, -1, dtype=np.int64)
-        saddle_rank[saddle_at] = np.arange(saddle_at.size)
-        into_saddle = np.flatnonzero(saddle_rank[successor] >= 0)
-        target = successor[into_saddle]
-        second = from_side[target] != entry_side[into_saddle]
-        successor[into_saddle[second]] = cells.size + saddle_rank[target[second]]
-
-    # Step 5: glue the edges into rings (the cycles of the successor array).
+    # Step 5 (before 4, so that vertices are computed in ring order): link
+    # every edge to the next one and glue the rings.
+    successor = link_cell_edges(
+        cells, kase, from_side, to_side, saddle_at, second_from, second_to, padded_width
+    )
     order, offsets, _ = glue_rings(successor)
 
-    # Step 4: place every vertex on the grid edge its edge starts from.
-    cell_row, cell_col = np.divmod(seg_cell[order], cell_width)
-    side = seg_from[order]
-    row0 = cell_row + (side == BOTTOM)  # first pixel of the grid edge, padded
-    col0 = cell_col + (side == RIGHT)
-    horizontal = (side == BOTTOM) | (side == TOP)
-    row1 = row0 + ~horizontal
-    col1 = col0 + horizontal
-    first_inside = outside.reshape(-1)[row0 * padded_width + col0] == 0
-    row_in = np.where(first_inside, row0, row1) - 1  # unpadded from here on
-    col_in = np.where(first_inside, col0, col1) - 1
-    row_out = np.where(first_inside, row1, row0) - 1
-    col_out = np.where(first_inside, col1, col0) - 1
+    # Step 4: each vertex lies on the grid edge that its edge starts from.
+    cell = cells[np.concatenate([np.arange(cells.size), saddle_at])[order]]
+    side = np.concatenate([from_side, second_from])[order].astype(np.intp)
+    # The grid edge's two pixels, from corner D: bottom A-B, right C-B,
+    # top D-C, left D-A (padded flat indices).
+    w = padded_width
+    first = cell + np.array([w, 1, 0, 0])[side]
+    last = cell + np.array([w + 1, w + 1, 1, w])[side]
+    first_in = flat_inside[first].view(bool)
+    pixel_in = np.where(first_in, first, last)
+    pixel_out = np.where(first_in, last, first)
+    row_out, col_out = np.divmod(pixel_out, padded_width)
+    row_out -= 1  # unpadded coordinates from here on
+    col_out -= 1
+    horizontal = (side & 1) == 0  # bottom and top sides are horizontal grid edges
+    towards = np.where(pixel_in > pixel_out, 1, -1)  # +1: right or down
     out_is_real = (row_out >= 0) & (row_out < height) & (col_out >= 0) & (col_out < width)
-    flat_in = row_in * width + col_in
-    flat_out = np.where(out_is_real, row_out * width + col_out, flat_in)
-    value_in = flat_values[flat_in].astype(np.float64)
-    value_out = flat_values[flat_out].astype(np.float64)
-    value_out[~out_is_real] = np.nan  # padding: the vertex goes on the valid pixel
+    flat_out = row_out * width + col_out
+    flat_in = flat_out + towards * np.where(horizontal, 1, width)
+    value_in = flat_values.take(flat_in).astype(np.float64, copy=False)
+    border = np.flatnonzero(~out_is_real)
+    flat_out[border] = flat_in[border]
+    value_out = flat_values.take(flat_out).astype(np.float64, copy=False)
+    if border.size:
+        value_out[border] = np.nan  # padding: the vertex goes on the valid pixel
     if invalid is not None:
         value_out[invalid.reshape(-1)[flat_out]] = np.nan
     t = edge_fraction(value_out, value_in, iso, interpolate=interpolate)
-    x = col_out + t * (col_in - col_out)
-    y = row_out + t * (row_in - row_out)
-    vertices = np.stack([x, y], axis=1)
-    pixels = np.stack([np.minimum(flat_in, flat_out), np.maximum(flat_in, flat_out)], axis=1)
+    shift = t * towards
+    vertices = np.empty((t.size, 2))
+    vertices[:, 0] = np.where(horizontal, col_out + shift, col_out)
+    vertices[:, 1] = np.where(horizontal, row_out, row_out + shift)
 
     # Border: with pad=False the rings are cut open where they follow padding.
     if pad:
-        index = None
         closed = np.ones(offsets.size - 1, dtype=bool)
     else:
         index, offsets, closed = split_at_border(offsets, ~out_is_real)
-        vertices, pixels, t = vertices[index], pixels[index], t[index]
+        vertices, flat_in, flat_out = vertices[index], flat_in[index], flat_out[index]
 
-    vertices, pixels, offsets, closed = _clean_rings(vertices, pixels, t, offsets, closed)
-    return Contours(vertices, offsets, closed, pixels, cases, iso, values.shape, rule.value)
+    vertices, flat_in, flat_out, offsets, closed = _clean_rings(
+        vertices, flat_in, flat_out, offsets, closed, width
+    )
+    return Contours(
+        vertices, offsets, closed, _LazyPixels(flat_in, flat_out), lazy_cases,
+        iso, values.shape, rule.value,
+    )
 
 
-def _clean_rings(vertices, pixels, t, offsets, closed):
+class _LazyCases:
+    """Computes the cases of all real cells only when they are asked for."""
+
+    def __init__(self, real_inside):
+        self.real_inside = real_inside
+
+    def __call__(self):
+        return cell_cases(self.real_inside)
+
+
+class _LazyPixels:
+    """Builds ``vertex_pixels`` from the two flat pixel indices on demand."""
+
+    def __init__(self, flat_in, flat_out):
+        self.flat_in, self.flat_out = flat_in, flat_out
+
+    def __call__(self):
+        pixels = np.empty((self.flat_in.size, 2), dtype=np.int64)
+        np.minimum(self.flat_in, self.flat_out, out=pixels[:, 0])
+        np.maximum(self.flat_in, self.flat_out, out=pixels[:, 1])
+        return pixels
+
+
+def _clean_rings(vertices, flat_in, flat_out, offsets, closed, width):
     """Merge consecutive coincident vertices and drop collapsed rings.
 
-    Coincident vertices only arise where a vertex sits exactly on a pixel
-    centre (t is 0 or 1): values equal to iso, border closure and missing
-    pixels.  Closed rings need three distinct vertices, open chains two.
+    Two vertices can only coincide on a pixel centre (values equal to iso,
+    border closure, missing pixels): distinct grid edges have disjoint
+    interiors.  So only the vertices whose coordinates are both integers are
+    examined, and each is identified by its pixel.  Closed rings need three
+    distinct vertices, open chains two.
     """
     n = len(vertices)
     if n == 0:
-        return vertices, pixels, offsets, closed
-    starts, ends = offsets[:-1], offsets[1:]
-    lengths = ends - starts
-    previous = np.arange(-1, n - 1)
-    previous[starts] = np.where(closed, ends - 1, starts)  # open: compare with itself
-    duplicate = np.all(vertices == vertices[previous], axis=1)
-    duplicate[starts[~closed]] = False
-    on_centre = (t == 0.0) | (t == 1.0)
-    if not duplicate.any() and not on_centre.any():
-        return vertices, pixels, offsets, closed
+        return vertices, flat_in, flat_out, offsets, closed
+    x, y = vertices[:, 0], vertices[:, 1]
+    on_centre = (x == np.rint(x)) & (y == np.rint(y))
+    candidates = np.flatnonzero(on_centre)
+    if candidates.size == 0:
+        return vertices, flat_in, flat_out, offsets, closed
 
-    ring = np.repeat(np.arange(lengths.size), lengths)
-    keep = ~duplicate
-    counts = np.bincount(ring[keep], minlength=lengths.size)
-    # Rings with a vertex on a pixel centre may repeat points non-consecutively;
-    # count their distinct points.
-    suspect = np.zeros(lengths.size, dtype=bool)
-    suspect[ring[on_centre]] = True
-    distinct = counts.copy()
+    def centre_pixel(index):
+        return np.rint(y[index]).astype(np.int64) * width + np.rint(x[index]).astype(np.int64)
+
+    lengths = np.diff(offsets)
+    ring = np.searchsorted(offsets, candidates, side="right") - 1
+    is_start = candidates == offsets[ring]
+    previous = np.where(is_start, offsets[ring + 1] - 1, candidates - 1)
+    has_previous = ~is_start | closed[ring]
+    pixel = centre_pixel(candidates)
+    duplicate = has_previous & on_centre[previous] & (pixel == centre_pixel(previous))
+
+    # Distinct points per ring: vertices off pixel centres are all distinct;
+    # count the distinct centres only where that could matter.
+    need = np.where(closed, 3, 2)
+    centre_count = np.bincount(ring, minlength=lengths.size)
+    off_centre = lengths - centre_count
+    suspect = (off_centre < need) & (centre_count > 0)
+    alive = (off_centre >= need) | suspect
     if suspect.any():
-        sel = np.flatnonzero(keep & suspect[ring])
-        key = np.lexsort((vertices[sel, 1], vertices[sel, 0], ring[sel]))
-        sorted_sel = sel[key]
-        new_point = np.ones(sorted_sel.size, dtype=bool)
-        new_point[1:] = (ring[sorted_sel][1:] != ring[sorted_sel][:-1]) | np.any(
-            vertices[sorted_sel][1:] != vertices[sorted_sel][:-1], axis=1
-        )
-        distinct[suspect] = np.bincount(ring[sorted_sel][new_point], minlength=lengths.size)[
-            suspect
-        ]
-    alive = np.where(closed, distinct >= 3, distinct >= 2)
-    keep &= alive[ring]
-    new_lengths = np.bincount(ring[keep], minlength=lengths.size)[alive]
+        pick = suspect[ring] & ~duplicate
+        key = np.unique(ring[pick] * (np.int64(width) * (int(y.max()) + 2)) + pixel[pick])
+        distinct_ring = key // (np.int64(width) * (int(y.max()) + 2))
+        distinct = off_centre + np.bincount(distinct_ring, minlength=lengths.size)
+        alive &= distinct >= need
+    if not duplicate.any() and alive.all():
+        return vertices, flat_in, flat_out, offsets, closed
+
+    # Removed: the duplicates, and every vertex of a collapsed ring.  Their
+    # number is usually tiny, so the kept vertices are copied as blocks.
+    dead = np.flatnonzero(~alive)
+    duplicate &= alive[ring]  # a collapsed ring goes whole
+    removed_per_ring = np.bincount(ring[duplicate], minlength=lengths.size)
+    removed_per_ring[dead] = lengths[dead]
+    new_lengths = (lengths - removed_per_ring)[alive]
     new_offsets = np.zeros(new_lengths.size + 1, dtype=np.int64)
     np.cumsum(new_lengths, out=new_offsets[1:])
-    return vertices[keep], pixels[keep], new_offsets, closed[alive]
+    # Removed positions as sorted half-open intervals [start, stop).
+    starts = np.concatenate([candidates[duplicate], offsets[dead]])
+    stops = np.concatenate([candidates[duplicate] + 1, offsets[dead + 1]])
+    by_start = np.argsort(starts, kind="stable")
+    kept = _complement_intervals(starts[by_start], stops[by_start], n)
+    return (
+        _take_intervals(vertices, kept), _take_intervals(flat_in, kept),
+        _take_intervals(flat_out, kept), new_offsets, closed[alive],
+    )
+
+
+def _complement_intervals(starts, stops, n):
+    """Kept [start, stop) blocks of 0..n once the given intervals are removed."""
+    kept_starts = np.concatenate([[0], stops])
+    kept_stops = np.concatenate([starts, [n]])
+    nonempty = kept_stops > kept_starts
+    return kept_starts[nonempty], kept_stops[nonempty]
+
+
+def _take_intervals(array, blocks):
+    """Concatenate ``array[a:b]`` for the kept blocks.
+
+    Few blocks are copied slice by slice (cheaper than a full boolean mask);
+    many are gathered with one mask.
+    """
+    starts, stops = blocks
+    if starts.size <= 64:
+        pieces = zip(starts.tolist(), stops.tolist(), strict=True)
+        return np.concatenate([array[a:b] for a, b in pieces])
+    mask = np.zeros(len(array) + 1, dtype=np.int8)
+    np.add.at(mask, starts, 1)
+    np.add.at(mask, stops, -1)
+    return array[np.cumsum(mask[:-1]).astype(bool)]

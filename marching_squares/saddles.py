@@ -64,7 +64,9 @@ def resolve_saddles(cases, a, b, c, d, iso, rule="mean") -> np.ndarray:
     rule = as_option(rule, SaddleRule, "saddle")
     cases = np.asarray(cases)
     if np.any((cases != 5) & (cases != 10)):
-        raise ValueError(f"resolve_saddles takes saddle cases 5 and 10 only, got {np.unique(cases)}")
+        raise ValueError(
+            f"resolve_saddles takes saddle cases 5 and 10 only, got {np.unique(cases)}"
+        )
     a, b, c, d = (np.asarray(v, dtype=np.float64) for v in (a, b, c, d))
     any_nan = np.isnan(a) | np.isnan(b) | np.isnan(c) | np.isnan(d)
     if rule is SaddleRule.SEPARATE:
