@@ -1,0 +1,96 @@
+"""The shape shared by every experiment: controls -> computation -> drawing."""
+
+from __future__ import annotations
+
+try:
+    import ipywidgets
+except ImportError as exc:  # pragma: no cover - depends on the environment
+    raise ImportError(
+        "the tutorial's widgets need ipywidgets: pip install 'marching-squares[notebooks]'"
+    ) from exc
+
+__all__ = ["Experiment"]
+
+
+class Experiment:
+    """An interactive experiment: controls, a pure computation, a drawing.
+
+    Subclasses set up their controls and figure in ``__init__`` (calling
+    ``super().__init__(controls, figure)``) and implement:
+
+    ``compute(**values)``
+        A pure function of the control values, returning a result object.
+        It must not touch widgets or figures, so tests can call it directly.
+    ``draw(result)``
+        Update the figure's artists in place from a result (``set_data``,
+        ``set_text``, ...); it should not create a new figure.
+
+    Whenever a control changes, :meth:`update` runs ``compute`` and then
+    ``draw``, and re-renders the figure into the experiment's output area.
+    This works with Matplotlib's default inline backend, where a figure
+    cannot refresh itself once shown.
+
+    Parameters
+    ----------
+    controls : dict of str -> ipywidgets.ValueWidget
+        The controls, keyed by the name ``compute`` expects.
+    figure : matplotlib.figure.Figure
+        The figure that ``draw`` updates.
+
+    Attributes
+    ----------
+    result
+        The latest result of ``compute``.
+    output : ipywidgets.Output
+        Where the figure (and any text) is shown.
+    """
+
+    def __init__(self, controls, figure):
+        self.controls = dict(controls)
+        self.figure = figure
+        self.output = ipywidgets.Output()
+        self.result = None
+        self.updates = 0
+        for control in self.controls.values():
+            control.observe(self.update, names="value")
+        # The figure is shown through the output area only: keep the inline
+        # backend from also showing it when the cell ends.
+        try:
+            import matplotlib.pyplot as plt
+
+            plt.close(figure)
+        except Exception:  # pragma: no cover - pyplot not usable
+            pass
+        self.update()
+
+    # -- the three parts -------------------------------------------------
+    def values(self) -> dict:
+        """The current control values, by name."""
+        return {name: control.value for name, control in self.controls.items()}
+
+    def compute(self, **values):  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def draw(self, result) -> None:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    # -- plumbing --------------------------------------------------------
+    def update(self, change=None) -> None:
+        """Recompute from the controls and redraw (the controls' callback)."""
+        self.result = self.compute(**self.values())
+        self.draw(self.result)
+        self.updates += 1
+        from IPython.display import display
+
+        with self.output:
+            self.output.clear_output(wait=True)
+            display(self.figure)
+
+    def layout(self):
+        """The widget to display: the controls above the output area."""
+        return ipywidgets.VBox([ipywidgets.HBox(list(self.controls.values())), self.output])
+
+    def _ipython_display_(self):
+        from IPython.display import display
+
+        display(self.layout())
