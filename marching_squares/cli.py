@@ -1,4 +1,9 @@
-"""The ``marching-squares`` command."""
+"""The ``marching-squares`` command.
+
+Subcommands forward their arguments untouched to the module that owns them
+(``figures`` to :mod:`marching_squares.figures`), so each keeps its own
+options and ``--help``.
+"""
 
 from __future__ import annotations
 
@@ -7,7 +12,12 @@ import sys
 
 from . import __version__
 
-__all__ = ["main", "build_parser"]
+__all__ = ["main", "build_parser", "SUBCOMMANDS"]
+
+#: Subcommand -> (module, one-line help).
+SUBCOMMANDS = {
+    "figures": ("figures", "regenerate every figure of the blog post"),
+}
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -15,29 +25,27 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="marching-squares",
         description="Marching squares: closed, oriented polygons from 2-D images.",
+        epilog="Run 'marching-squares COMMAND --help' for a command's options.",
     )
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    figures = sub.add_parser(
-        "figures", help="regenerate the blog post's figures", add_help=False
-    )
-    figures.add_argument("args", nargs=argparse.REMAINDER)
+    for name, (_, help_text) in SUBCOMMANDS.items():
+        sub.add_parser(name, help=help_text, add_help=False)
     return parser
 
 
 def main(argv=None) -> int:
     """Run the command; returns the exit code."""
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    if args.command is None:
-        parser.print_help()
-        return 0
-    if args.command == "figures":
-        from . import figures
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv and argv[0] in SUBCOMMANDS:
+        import importlib
 
-        return figures.main(args.args)
-    parser.error(f"unknown command {args.command!r}")  # pragma: no cover
-    return 2
+        module = importlib.import_module(f".{SUBCOMMANDS[argv[0]][0]}", __package__)
+        return module.main(argv[1:], prog=f"marching-squares {argv[0]}")
+    parser = build_parser()
+    parser.parse_args(argv)
+    parser.print_help()
+    return 0
 
 
 if __name__ == "__main__":  # pragma: no cover

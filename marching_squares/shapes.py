@@ -1,0 +1,371 @@
+"""Procedural test images: the bunny, the worked example and friends.
+
+Every function here builds its image from a formula, with no file to read
+and no randomness, so the figures of the tutorial can be regenerated
+exactly.  All images are ``float64`` arrays indexed ``[row, column]``, with
+row 0 at the top as displayed.
+
+==========================  =======  ==============================================
+function                    iso      what it shows
+==========================  =======  ==============================================
+:func:`bunny`               0.5      a smooth field shaped like a sitting bunny
+:func:`worked_example`      1.5      the 6 x 7 grid of the step-by-step figures
+:func:`border_shapes`       0.5      shapes cut by the image border
+:func:`gallery_drawing`     0.5      a black-and-white drawing with nested holes
+==========================  =======  ==============================================
+
+The smooth fields (:func:`bunny`, :func:`border_shapes`) are made of
+ellipses.  Ellipse ``i`` contributes ``f_i = 2 ** -q_i`` where ``q_i`` is the
+squared elliptic radius (``q_i = 1`` on the outline), so ``f_i = 0.5`` exactly
+on the outline, 1 at the centre and falls towards 0 far away.  The
+contributions are merged with a smooth maximum ``(sum f_i ** p) ** (1 / p)``
+(a p-norm), which equals the largest ``f_i`` away from overlaps and rounds
+the joints where ellipses meet.
+"""
+
+from __future__ import annotations
+
+import operator
+
+import numpy as np
+
+__all__ = [
+    "BUNNY_ISO",
+    "WORKED_EXAMPLE_ISO",
+    "BORDER_SHAPES_ISO",
+    "GALLERY_ISO",
+    "bunny",
+    "worked_example",
+    "border_shapes",
+    "gallery_drawing",
+]
+
+#: Iso value that outlines :func:`bunny`.
+BUNNY_ISO = 0.5
+#: Iso value of :func:`worked_example`, as in the blog post.
+WORKED_EXAMPLE_ISO = 1.5
+#: Iso value that outlines :func:`border_shapes`.
+BORDER_SHAPES_ISO = 0.5
+#: Iso value for :func:`gallery_drawing` (any value in (0, 1) works).
+GALLERY_ISO = 0.5
+
+# Smooth-union exponent: larger is closer to a hard maximum.
+_UNION_POWER = 4.0
+
+
+def _check_shape(shape, minimum: int = 2) -> tuple[int, int]:
+    """Return ``shape`` as ``(H, W)`` after checking both are ints >= minimum."""
+    try:
+        height, width = shape
+        height, width = operator.index(height), operator.index(width)
+    except (TypeError, ValueError):
+        raise TypeError(f"shape must be a pair of integers (H, W), got {shape!r}") from None
+    if height < minimum or width < minimum:
+        raise ValueError(f"shape must be at least ({minimum}, {minimum}), got {shape!r}")
+    return height, width
+
+
+def _pixel_grid(shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray, float]:
+    """Return the column and row coordinates of every pixel and the scale.
+
+    ``x`` and ``y`` are broadcastable arrays of shape (1, W) and (H, 1); the
+    scale is ``min(H, W) - 1``, the length that radii are measured in.
+    """
+    height, width = shape
+    x = np.arange(width, dtype=np.float64)[None, :]
+    y = np.arange(height, dtype=np.float64)[:, None]
+    return x, y, float(min(height, width) - 1)
+
+
+def _ellipse_field(shape, ellipses) -> np.ndarray:
+    """Smooth union of ellipses, ``0.5`` on the outline of the union.
+
+    Parameters
+    ----------
+    shape : (int, int)
+        Image shape ``(H, W)``.
+    ellipses : sequence of (cx, cy, a, b, angle)
+        Centre ``(cx, cy)`` as fractions of the image width and height
+        (0 = first pixel centre, 1 = last one), semi-axes ``a`` (along the
+        rotated x axis) and ``b`` in units of ``min(H, W) - 1`` pixels, and
+        ``angle`` in degrees, turning the ``a`` axis clockwise as displayed
+        (y points down).
+    """
+    height, width = shape
+    x, y, scale = _pixel_grid(shape)
+    total = np.zeros(shape, dtype=np.float64)
+    for cx, cy, a, b, angle in ellipses:
+        theta = np.deg2rad(angle)
+        dx = x - cx * (width - 1)
+        dy = y - cy * (height - 1)
+        along = (dx * np.cos(theta) + dy * np.sin(theta)) / (a * scale)
+        across = (-dx * np.sin(theta) + dy * np.cos(theta)) / (b * scale)
+        q = along**2 + across**2
+        total += np.exp2(-q * _UNION_POWER)  # (2 ** -q) ** p
+    return total ** (1.0 / _UNION_POWER)
+
+
+def bunny(shape=(64, 64)) -> np.ndarray:
+    """Return a smooth scalar field shaped like a sitting bunny.
+
+    The bunny faces right and is built from seven ellipses: body, haunch,
+    head, two long ears, a tail and a front paw, merged with a smooth
+    maximum (see the module docstring).  It is centred in the image and
+    keeps its proportions for any aspect ratio.
+
+    Parameters
+    ----------
+    shape : (int, int), optional
+        Image shape ``(H, W)``, each at least 8.  Default ``(64, 64)``.
+
+    Returns
+    -------
+    numpy.ndarray of float64, shape (H, W)
+        Values in ``[0, 1.2]``; the bunny is where the value is above
+        :data:`BUNNY_ISO` ``= 0.5``.  The border of the image is outside.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If `shape` is not a pair of integers of at least 8.
+
+    Examples
+    --------
+    >>> field = bunny((32, 40))
+    >>> field.shape, field.dtype
+    ((32, 40), dtype('float64'))
+    >>> bool(field[16, 20] > BUNNY_ISO), bool(field[0, 0] < BUNNY_ISO)
+    (True, True)
+    """
+    height, width = _check_shape(shape, minimum=8)
+    # Parts in a unit square, scaled by the shorter side and centred.
+    parts = [
+        # cx,   cy,   a,    b,    angle
+        (0.43, 0.66, 0.25, 0.19, -8.0),  # body
+        (0.30, 0.72, 0.15, 0.14, 0.0),  # haunch
+        (0.66, 0.45, 0.13, 0.11, 10.0),  # head
+        (0.55, 0.24, 0.15, 0.045, 60.0),  # back ear, leaning back
+        (0.68, 0.22, 0.15, 0.045, 82.0),  # front ear
+        (0.16, 0.63, 0.055, 0.055, 0.0),  # tail
+        (0.60, 0.84, 0.09, 0.04, 0.0),  # front paw
+    ]
+    side = min(height, width) - 1
+    # Express the unit-square centres as fractions of the real image size.
+    ellipses = []
+    for cx, cy, a, b, angle in parts:
+        fx = (0.5 + (cx - 0.5) * side / (width - 1)) if width > 1 else 0.5
+        fy = (0.5 + (cy - 0.5) * side / (height - 1)) if height > 1 else 0.5
+        ellipses.append((fx, fy, a, b, angle))
+    return _ellipse_field((height, width), ellipses)
+
+
+def worked_example() -> np.ndarray:
+    """Return the small grid of the step-by-step figures.
+
+    A 6 x 7 image with values from 1.0 to 3.0 holding one blob: thresholded
+    at :data:`WORKED_EXAMPLE_ISO` ``= 1.5`` it has 13 inside pixels, all
+    connected through cell sides, no saddle cell, and its outline passes
+    through cells of ten different cases (every case but 0, 5, 6, 8, 10
+    and 15).  The border pixels are all
+    outside, so the polygon is closed even without padding.
+
+    Returns
+    -------
+    numpy.ndarray of float64, shape (6, 7)
+
+    Examples
+    --------
+    >>> image = worked_example()
+    >>> image.shape, float(image.min()), float(image.max())
+    ((6, 7), 1.0, 3.0)
+    >>> int((image > WORKED_EXAMPLE_ISO).sum())
+    13
+    """
+    return np.array(
+        [
+            [1.0, 1.1, 1.2, 1.1, 1.0, 1.0, 1.0],
+            [1.1, 2.0, 2.6, 1.8, 1.2, 1.0, 1.0],
+            [1.2, 2.4, 3.0, 2.9, 2.2, 1.3, 1.0],
+            [1.0, 1.3, 2.1, 2.8, 2.5, 1.7, 1.1],
+            [1.0, 1.1, 1.4, 2.0, 1.9, 1.2, 1.0],
+            [1.0, 1.0, 1.1, 1.2, 1.1, 1.0, 1.0],
+        ],
+        dtype=np.float64,
+    )
+
+
+def border_shapes(shape=(60, 90)) -> np.ndarray:
+    """Return a smooth field with shapes that the image border cuts open.
+
+    Without padding, marching squares leaves the outline of such shapes as
+    open chains that end on the border; with padding every outline closes.
+    The image holds
+
+    * a blob covering the top-left corner of the image,
+    * a blob bulging in from the right border,
+    * a band crossing the image from the left border to the bottom border,
+    * a band crossing the whole image from the top border to the bottom
+      border,
+    * a band crossing the lower-right corner from the bottom border to the
+      right border,
+    * and one blob that touches nothing, for comparison.
+
+    Parameters
+    ----------
+    shape : (int, int), optional
+        Image shape ``(H, W)``, each at least 8.  Default ``(60, 90)``.
+
+    Returns
+    -------
+    numpy.ndarray of float64, shape (H, W)
+        Inside where the value is above :data:`BORDER_SHAPES_ISO` ``= 0.5``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If `shape` is not a pair of integers of at least 8.
+
+    Examples
+    --------
+    >>> field = border_shapes()
+    >>> inside = field > BORDER_SHAPES_ISO
+    >>> bool(inside[0, 0]), bool(inside[:, 0].any()), bool(inside[-1].any())
+    (True, True, True)
+    """
+    height, width = _check_shape(shape, minimum=8)
+    ellipses = [
+        # cx,   cy,   a,    b,    angle
+        (0.00, 0.00, 0.36, 0.30, 0.0),  # covers the top-left corner
+        (1.00, 0.30, 0.16, 0.22, 0.0),  # bulges in from the right border
+        (0.17, 0.80, 0.50, 0.065, 39.0),  # left border -> bottom border
+        (0.55, 0.50, 0.75, 0.075, 75.0),  # top border -> bottom border
+        (0.93, 0.93, 0.30, 0.06, -45.0),  # bottom border -> right border
+        (0.74, 0.60, 0.09, 0.10, 0.0),  # touches nothing
+    ]
+    return _ellipse_field((height, width), ellipses)
+
+
+def gallery_drawing(shape=(200, 300)) -> np.ndarray:
+    """Return a black-and-white drawing of shapes of many sizes and topologies.
+
+    The drawing (1 = ink, 0 = paper) holds, from left to right:
+
+    * a target: a ring with a disc in its hole, that disc has a hole with
+      a smaller disc in it (a shape inside a hole inside a shape inside a
+      hole inside a shape),
+    * a slab with three square windows (one shape, three holes),
+    * a five-pointed star and a letter C,
+    * a dumbbell: two discs joined by a bar one pixel thick,
+    * a thin ring about 1.5 pixels wide, a diagonal line of pixels touching
+      at their corners, a 3 x 3 checkerboard of single pixels (saddle
+      cells) and dots of 1, 2, 3 and 5 pixels,
+    * and a square frame cut open by the lower-right image border.
+
+    Parameters
+    ----------
+    shape : (int, int), optional
+        Image shape ``(H, W)``, each at least 40.  Default ``(200, 300)``.
+        The layout scales with the image; the one-pixel details stay one
+        pixel wide.
+
+    Returns
+    -------
+    numpy.ndarray of float64, shape (H, W)
+        Only the values 0.0 and 1.0.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If `shape` is not a pair of integers of at least 40.
+
+    Examples
+    --------
+    >>> drawing = gallery_drawing()
+    >>> drawing.shape, sorted(set(drawing.ravel().tolist()))
+    ((200, 300), [0.0, 1.0])
+    """
+    height, width = _check_shape(shape, minimum=40)
+    x, y, _ = _pixel_grid((height, width))
+    # Layout in units of the image height: u = x / H, v = y / H, so the
+    # drawing is 1.5 units wide at the default aspect ratio.
+    unit = float(height)
+    u = x / unit
+    v = y / unit
+    ink = np.zeros((height, width), dtype=bool)
+
+    def disc(cu, cv, radius):
+        return (u - cu) ** 2 + (v - cv) ** 2 <= radius**2
+
+    def box(u0, v0, u1, v1):
+        return (u >= u0) & (u <= u1) & (v >= v0) & (v <= v1)
+
+    def convex(points):
+        # Inside a convex polygon listed clockwise as displayed (y down).
+        inside = np.ones((height, width), dtype=bool)
+        for (u0, v0), (u1, v1) in zip(points, points[1:] + points[:1], strict=True):
+            inside &= (u1 - u0) * (v - v0) - (v1 - v0) * (u - u0) >= 0
+        return inside
+
+    # Target: nested discs, largest first; each level toggles the ink, so
+    # shape > hole > shape > hole > shape.
+    for level, radius in enumerate((0.33, 0.26, 0.19, 0.12, 0.05)):
+        ink = np.where(disc(0.37, 0.5, radius), level % 2 == 0, ink)
+
+    # Slab with three square windows: one shape, three holes.
+    slab = box(0.78, 0.06, 1.14, 0.25)
+    for left in (0.82, 0.93, 1.04):
+        slab &= ~box(left, 0.10, left + 0.07, 0.21)
+    ink |= slab
+
+    # Five-pointed star: an inner pentagon plus five tip triangles.
+    su, sv, outer, inner = 0.86, 0.52, 0.13, 0.055
+    tips = [
+        (su + outer * np.sin(a), sv - outer * np.cos(a))
+        for a in np.deg2rad(np.arange(0, 360, 72))
+    ]
+    notches = [
+        (su + inner * np.sin(a), sv - inner * np.cos(a))
+        for a in np.deg2rad(np.arange(36, 396, 72))
+    ]
+    ink |= convex(notches)
+    for k in range(5):
+        ink |= convex([notches[k - 1], tips[k], notches[k]])
+
+    # Letter C: a thick ring with an opening to the right.
+    cu, cv = 1.09, 0.52
+    dist = np.hypot(u - cu, v - cv)
+    ink |= (dist <= 0.1) & (dist >= 0.055) & ~((u > cu) & (np.abs(v - cv) < 0.035))
+
+    # Dumbbell: two discs joined by a bar one pixel thick.
+    ink |= disc(0.83, 0.84, 0.06) | disc(1.1, 0.84, 0.04)
+    bar_row = int(round(0.84 * unit))
+    ink[bar_row] |= box(0.83, 0.0, 1.1, 2.0)[bar_row]
+
+    # Thin ring, about one and a half pixels wide: a shape with a hole but
+    # hardly any area.
+    dist = np.hypot(u - 1.3, v - 0.14)
+    ink |= np.abs(dist - 0.07) <= 0.75 / unit
+
+    # Thin diagonal line, one pixel per row, touching only at corners.
+    rows = np.arange(int(0.3 * unit), int(0.5 * unit))
+    cols = int(1.2 * unit) + (rows - rows[0])
+    keep = cols < width
+    ink[rows[keep], cols[keep]] = True
+
+    # Checkerboard of single pixels (saddle cells).
+    r0, c0 = int(0.32 * unit), int(1.36 * unit)
+    for i in range(3):
+        for j in range(3):
+            if (i + j) % 2 == 0 and r0 + i < height and c0 + j < width:
+                ink[r0 + i, c0 + j] = True
+
+    # Dots of 1, 2, 3 and 5 pixels.
+    r0, c0 = int(0.56 * unit), int(1.22 * unit)
+    for size in (1, 2, 3, 5):
+        if r0 + size <= height and c0 + size <= width:
+            ink[r0 : r0 + size, c0 : c0 + size] = True
+        c0 += size + 4
+
+    # Square frame cut open by the lower-right image border.
+    ink |= box(1.25, 0.72, 2.0, 2.0) & ~box(1.30, 0.77, 2.0, 2.0)
+    return ink.astype(np.float64)
