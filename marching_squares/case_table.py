@@ -70,6 +70,8 @@ __all__ = [
     "SADDLE_CASES",
     "case_edges",
     "segment_tables",
+    "SIDE_CORNERS",
+    "edge_lookup",
 ]
 
 #: Cell sides, numbered as in the blog: side k runs from corner k to corner k+1
@@ -176,3 +178,57 @@ def segment_tables() -> tuple[np.ndarray, np.ndarray]:
                 from_side[case, int(joined), slot] = start
                 to_side[case, int(joined), slot] = end
     return from_side, to_side
+
+
+#: The two corners at the ends of each side, as (row offset, column offset)
+#: from corner D, first end first: bottom A-B, right C-B, top D-C, left D-A.
+SIDE_CORNERS = {
+    BOTTOM: ((1, 0), (1, 1)),
+    RIGHT: ((0, 1), (1, 1)),
+    TOP: ((0, 0), (0, 1)),
+    LEFT: ((0, 0), (1, 0)),
+}
+
+
+def edge_lookup() -> dict[str, np.ndarray]:
+    """Flat lookup tables of the edges, for the vectorized kernel.
+
+    Every table has 64 entries, indexed by ``(2 * case + joined) * 2 + slot``,
+    so that one ``take`` replaces a three-way fancy index.
+
+    Returns
+    -------
+    dict of str -> ndarray
+        ``from_side`` and ``to_side`` (int8, -1 where there is no edge); and
+        for the vertex on the edge's starting side: ``out_row``, ``out_col``,
+        the offset from corner D of that side's outside corner, and
+        ``in_drow``, ``in_dcol``, the step from the outside to the inside
+        corner (each -1, 0 or 1).
+
+    Examples
+    --------
+    >>> tables = edge_lookup()
+    >>> k = (2 * 14 + 0) * 2          # case 14 (only A inside), slot 0
+    >>> int(tables["from_side"][k]), int(tables["out_row"][k]), int(tables["in_drow"][k])
+    (3, 0, 1)
+    """
+    from_side, to_side = segment_tables()
+    tables = {name: np.zeros(64, dtype=np.int8) for name in
+              ("out_row", "out_col", "in_drow", "in_dcol")}
+    tables["from_side"] = from_side.reshape(-1).copy()
+    tables["to_side"] = to_side.reshape(-1).copy()
+    for case in range(16):
+        outside = {name for name, (_, _, weight) in CORNER_WEIGHTS.items() if case & weight}
+        offsets_outside = {CORNER_WEIGHTS[name][:2] for name in outside}
+        for joined in (0, 1):
+            for slot in (0, 1):
+                k = (2 * case + joined) * 2 + slot
+                side = int(tables["from_side"][k])
+                if side < 0:
+                    continue
+                first, last = SIDE_CORNERS[side]
+                out, inn = (first, last) if first in offsets_outside else (last, first)
+                tables["out_row"][k], tables["out_col"][k] = out
+                tables["in_drow"][k] = inn[0] - out[0]
+                tables["in_dcol"][k] = inn[1] - out[1]
+    return tables

@@ -7,10 +7,9 @@ import numpy as np
 __all__ = ["Contours"]
 
 
-def _frozen(array, dtype) -> np.ndarray:
-    out = np.ascontiguousarray(array, dtype=dtype)
-    if out is array:
-        out = out.view()
+def _frozen(array, dtype, copy=True) -> np.ndarray:
+    """A read-only C-contiguous array of `dtype`; a copy unless `copy` is False."""
+    out = np.array(array, dtype=dtype, order="C", copy=True if copy else None)
     out.flags.writeable = False
     return out
 
@@ -72,16 +71,17 @@ class Contours:
         "_cache",
     )
 
-    def __init__(self, vertices, offsets, closed, vertex_pixels, cases, iso, shape, saddle):
-        vertices = _frozen(vertices, np.float64).reshape(-1, 2)
-        offsets = _frozen(offsets, np.int64)
-        closed = _frozen(closed, bool)
+    def __init__(self, vertices, offsets, closed, vertex_pixels, cases, iso, shape, saddle,
+                 *, _copy=True):
+        vertices = _frozen(vertices, np.float64, _copy).reshape(-1, 2)
+        offsets = _frozen(offsets, np.int64, _copy)
+        closed = _frozen(closed, bool, _copy)
         # vertex_pixels and cases may be given as callables that build them
         # on first access (the kernel does not need them itself).
         if not callable(vertex_pixels):
-            vertex_pixels = _frozen(vertex_pixels, np.int64).reshape(-1, 2)
+            vertex_pixels = _frozen(vertex_pixels, np.int64, _copy).reshape(-1, 2)
         if not callable(cases):
-            cases = _frozen(cases, np.uint8)
+            cases = _frozen(cases, np.uint8, _copy)
         if offsets.ndim != 1 or offsets.size < 1 or offsets[0] != 0:
             raise ValueError("offsets must be a 1-D array starting at 0")
         if offsets[-1] != len(vertices) or np.any(np.diff(offsets) < 0):
@@ -112,6 +112,11 @@ class Contours:
         raise AttributeError(f"Contours is immutable; cannot set {name!r}")
 
     @classmethod
+    def _from_kernel(cls, *args) -> Contours:
+        """Wrap arrays the kernel made and owns, without copying them."""
+        return cls(*args, _copy=False)
+
+    @classmethod
     def empty(cls, shape, iso, saddle="mean", cases=None) -> Contours:
         """Contours with no ring, for an image of the given shape."""
         height, width = shape
@@ -130,14 +135,15 @@ class Contours:
     def vertex_pixels(self) -> np.ndarray:
         """The two flat pixel indices that each vertex lies between, (N, 2)."""
         if callable(self._vertex_pixels):
-            object.__setattr__(self, "_vertex_pixels", _frozen(self._vertex_pixels(), np.int64))
+            pixels = _frozen(self._vertex_pixels(), np.int64, copy=False)
+            object.__setattr__(self, "_vertex_pixels", pixels)
         return self._vertex_pixels
 
     @property
     def cases(self) -> np.ndarray:
         """The case number of every cell, (H - 1, W - 1) uint8."""
         if callable(self._cases):
-            object.__setattr__(self, "_cases", _frozen(self._cases(), np.uint8))
+            object.__setattr__(self, "_cases", _frozen(self._cases(), np.uint8, copy=False))
         return self._cases
     iso = property(lambda self: self._iso, doc="The iso value.")
     shape = property(lambda self: self._shape, doc="Shape (H, W) of the input image.")
@@ -149,7 +155,7 @@ class Contours:
         if "polygons" not in self._cache:
             indices = np.arange(len(self._vertices), dtype=np.int64)
             indices.flags.writeable = False
-            self._cache["polygons"] = np.split(indices, self._offsets[1:-1])
+            self._cache["polygons"] = np.split(indices, self._offsets[1:-1]) if len(self) else []
         return list(self._cache["polygons"])
 
     def rings(self) -> list[np.ndarray]:

@@ -178,64 +178,59 @@ def _glue_cycles(successor: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return order.astype(np.int64), offsets
 
 
-def link_cell_edges(cells, kase, from_side, to_side, saddle_at, second_from, second_to, width):
+def link_cell_edges(edge_cell, cells, to_side, from_side, width):
     """Successor array of the oriented edges of the crossed cells.
 
-    The edges are numbered slot 0 of every crossed cell (in cell order),
-    then slot 1 of every saddle cell.  An edge that ends on a side of its
-    cell continues in the neighbouring cell across that side, with the edge
-    that starts on the opposite side.  That is slot 0 of the neighbour,
-    unless the neighbour is a saddle whose slot 0 starts elsewhere.
+    An edge that ends on a side of its cell continues in the neighbouring
+    cell across that side, with the edge that starts on the opposite side:
+    slot 0 of that cell, unless the cell is a saddle whose slot 0 starts
+    elsewhere.
 
     Parameters
     ----------
+    edge_cell : ndarray of int64, shape (E,)
+        The cell of each edge (flat pixel index of its corner D in a padded
+        grid of row length `width`).  Edge ``k < K`` is slot 0 of crossed
+        cell ``k``; the edges from ``K`` on are the slot-1 edges of the
+        saddle cells.
     cells : ndarray of int64, shape (K,)
-        Sorted flat pixel indices of the crossed cells' D corners in a
-        padded grid of row length `width`.
-    kase : ndarray of uint8, shape (K,)
-        Their cases.
-    from_side, to_side : ndarray, shape (K,)
-        Sides of slot 0.
-    saddle_at : ndarray of int64, shape (S,)
-        Positions (into `cells`) of the saddle cells.
-    second_from, second_to : ndarray, shape (S,)
-        Sides of the saddle cells' slot 1.
+        The crossed cells, sorted.
+    to_side, from_side : ndarray of int8, shape (E,)
+        Where each edge ends and starts.
     width : int
         Row length of the padded pixel grid.
 
     Returns
     -------
-    successor : ndarray of int64, shape (K + S,)
+    successor : ndarray of int64, shape (E,)
 
     Notes
     -----
-    A step left or right lands on the previous or next crossed cell in
-    sorted order, so only steps up or down need a lookup: a dense rank
-    table when many cells are crossed, a binary search when few are.
+    The neighbouring cell's position in `cells` comes from a dense rank table
+    when many cells are crossed, and from a binary search when few are (the
+    table would cost more to fill than the search).
     """
     n_cells = cells.size
-    own = np.concatenate([np.arange(n_cells), saddle_at])  # cell rank of each edge
-    cell_of = cells[own]
-    ends = np.concatenate([to_side, second_to]).astype(np.intp)
     # bottom, right, top, left
     step = np.array([width, 1, -width, -1], dtype=np.int64)
-    rank_step = np.array([0, 1, 0, -1], dtype=np.int64)
-    successor = own + rank_step[ends]
-    vertical = np.flatnonzero((ends & 1) == 0)  # bottom or top
-    targets = cell_of[vertical] + step[ends[vertical]]
+    neighbour = edge_cell + step.take(to_side)
     total = int(cells[-1]) + 1
     if n_cells * 16 < total:
-        successor[vertical] = np.searchsorted(cells, targets)
+        successor = np.searchsorted(cells, neighbour)
     else:
-        rank = np.empty(total, dtype=np.int32)
+        rank = np.empty(total, dtype=np.int32)  # int32: half the memory to touch
         rank[cells] = np.arange(n_cells, dtype=np.int32)
-        successor[vertical] = rank[targets]
-    if saddle_at.size:
+        successor = rank.take(neighbour).astype(np.int64)
+    n_saddles = edge_cell.size - n_cells
+    if n_saddles:
+        # Saddle cells have a second edge; the one to enter is the one that
+        # starts on the side opposite to where we leave.
         saddle_rank = np.full(n_cells, -1, dtype=np.int64)
-        saddle_rank[saddle_at] = np.arange(saddle_at.size)
-        into_saddle = np.flatnonzero(saddle_rank[successor] >= 0)
+        saddle_cells = np.searchsorted(cells, edge_cell[n_cells:])
+        saddle_rank[saddle_cells] = np.arange(n_saddles)
+        into_saddle = np.flatnonzero(saddle_rank.take(successor) >= 0)
         target = successor[into_saddle]
-        entry = (ends[into_saddle] + 2) & 3  # the opposite side
+        entry = (to_side[into_saddle] + 2) & 3  # the opposite side
         second = from_side[target] != entry
         successor[into_saddle[second]] = n_cells + saddle_rank[target[second]]
     return successor

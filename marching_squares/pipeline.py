@@ -16,7 +16,7 @@ from .saddles import resolve_saddles
 
 __all__ = ["marching_squares"]
 
-_FROM_SIDE, _TO_SIDE = case_table.segment_tables()
+_EDGES = case_table.edge_lookup()
 
 
 def marching_squares(image, iso, *, interpolate=True, pad=True, saddle="mean") -> Contours:
@@ -117,7 +117,6 @@ def marching_squares(image, iso, *, interpolate=True, pad=True, saddle="mean") -
     # Step 1: threshold into a mask padded with one ring of outside pixels.
     inside = padded_inside(values, iso, invalid)
     padded_width = width + 2
-    flat_inside = inside.reshape(-1)
     real_inside = inside[1:-1, 1:-1].view(bool)
     lazy_cases = _LazyCases(real_inside)
 
@@ -125,7 +124,7 @@ def marching_squares(image, iso, *, interpolate=True, pad=True, saddle="mean") -
     # the padded flat index of their upper-left corner D.
     cells = crossed_cells(inside)
     if cells.size == 0:
-        return Contours.empty(values.shape, iso, rule.value, lazy_cases)
+        return Contours.empty(values.shape, iso, rule.value, cases=lazy_cases)
     kase = cases_at(inside, cells)
 
     # Saddles: decide cases 5 and 10 from the corner values.  Saddle cells
@@ -144,66 +143,54 @@ def marching_squares(image, iso, *, interpolate=True, pad=True, saddle="mean") -
             corner_values.append(vals)
         joined[saddle_at] = resolve_saddles(kase[saddle_at], *corner_values, iso, rule)
 
-    # Step 3: oriented edges from the case table: slot 0 of every crossed
-    # cell, then slot 1 of the saddle cells.
-    from_side = _FROM_SIDE[kase, joined, 0]
-    to_side = _TO_SIDE[kase, joined, 0]
-    saddle_kase, saddle_joined = kase[saddle_at], joined[saddle_at]
-    second_from = _FROM_SIDE[saddle_kase, saddle_joined, 1]
-    second_to = _TO_SIDE[saddle_kase, saddle_joined, 1]
+    # Step 3: oriented edges from the case table.  Edge e is slot 0 of
+    # crossed cell e, and edge K + s is slot 1 of saddle cell s.
+    slot0 = (kase * np.uint8(2) + joined) * np.uint8(2)
+    entry = np.concatenate([slot0, slot0[saddle_at] + np.uint8(1)])  # table index
+    edge_cell = np.concatenate([cells, cells[saddle_at]])
+    from_side = _EDGES["from_side"].take(entry)
+    to_side = _EDGES["to_side"].take(entry)
 
-    # Step 5 (before 4, so that vertices are computed in ring order): link
-    # every edge to the next one and glue the rings.
-    successor = link_cell_edges(
-        cells, kase, from_side, to_side, saddle_at, second_from, second_to, padded_width
-    )
+    # Step 3b and 5: link every edge to the next one and glue the rings.
+    successor = link_cell_edges(edge_cell, cells, to_side, from_side, padded_width)
     order, offsets, _ = glue_rings(successor)
 
-    # Step 4: each vertex lies on the grid edge that its edge starts from.
-    cell = cells[np.concatenate([np.arange(cells.size), saddle_at])[order]]
-    side = np.concatenate([from_side, second_from])[order].astype(np.intp)
-    # The grid edge's two pixels, from corner D: bottom A-B, right C-B,
-    # top D-C, left D-A (padded flat indices).
-    w = padded_width
-    first = cell + np.array([w, 1, 0, 0])[side]
-    last = cell + np.array([w + 1, w + 1, 1, w])[side]
-    first_in = flat_inside[first].view(bool)
-    pixel_in = np.where(first_in, first, last)
-    pixel_out = np.where(first_in, last, first)
-    row_out, col_out = np.divmod(pixel_out, padded_width)
-    row_out -= 1  # unpadded coordinates from here on
-    col_out -= 1
-    horizontal = (side & 1) == 0  # bottom and top sides are horizontal grid edges
-    towards = np.where(pixel_in > pixel_out, 1, -1)  # +1: right or down
-    out_is_real = (row_out >= 0) & (row_out < height) & (col_out >= 0) & (col_out < width)
-    flat_out = row_out * width + col_out
-    flat_in = flat_out + towards * np.where(horizontal, 1, width)
-    value_in = flat_values.take(flat_in).astype(np.float64, copy=False)
-    border = np.flatnonzero(~out_is_real)
+    # Step 4: the vertex of each edge lies on the grid edge it starts from,
+    # between that side's outside corner and its inside corner.
+    out_row, out_col = np.divmod(edge_cell, padded_width)
+    out_row += _EDGES["out_row"].take(entry) - 1  # unpadded from here on
+    out_col += _EDGES["out_col"].take(entry) - 1
+    step_row = _EDGES["in_drow"].take(entry)
+    step_col = _EDGES["in_dcol"].take(entry)
+    on_padding = ~((out_row.view(np.uint64) < height) & (out_col.view(np.uint64) < width))
+    flat_out = out_row * width + out_col
+    flat_in = flat_out + step_col + step_row * np.int64(width)
+    border = np.flatnonzero(on_padding)
     flat_out[border] = flat_in[border]
+    value_in = flat_values.take(flat_in).astype(np.float64, copy=False)
     value_out = flat_values.take(flat_out).astype(np.float64, copy=False)
-    if border.size:
-        value_out[border] = np.nan  # padding: the vertex goes on the valid pixel
+    value_out[border] = np.nan  # padding: the vertex goes on the valid pixel
     if invalid is not None:
         value_out[invalid.reshape(-1)[flat_out]] = np.nan
     t = edge_fraction(value_out, value_in, iso, interpolate=interpolate)
-    shift = t * towards
-    vertices = np.empty((t.size, 2))
-    vertices[:, 0] = np.where(horizontal, col_out + shift, col_out)
-    vertices[:, 1] = np.where(horizontal, row_out, row_out + shift)
+    x = t * step_col
+    x += out_col
+    y = t * step_row
+    y += out_row
 
     # Border: with pad=False the rings are cut open where they follow padding.
     if pad:
         closed = np.ones(offsets.size - 1, dtype=bool)
     else:
-        index, offsets, closed = split_at_border(offsets, ~out_is_real)
-        vertices, flat_in, flat_out = vertices[index], flat_in[index], flat_out[index]
+        index, offsets, closed = split_at_border(offsets, on_padding[order])
+        order = order[index]
 
-    vertices, flat_in, flat_out, offsets, closed = _clean_rings(
-        vertices, flat_in, flat_out, offsets, closed, width
-    )
-    return Contours(
-        vertices, offsets, closed, _LazyPixels(flat_in, flat_out), lazy_cases,
+    order, offsets, closed = _clean_rings(x, y, t, order, offsets, closed, width, height)
+    vertices = np.empty((order.size, 2))
+    x.take(order, out=vertices[:, 0])
+    y.take(order, out=vertices[:, 1])
+    return Contours._from_kernel(
+        vertices, offsets, closed, _LazyPixels(flat_in, flat_out, order), lazy_cases,
         iso, values.shape, rule.value,
     )
 
@@ -221,36 +208,52 @@ class _LazyCases:
 class _LazyPixels:
     """Builds ``vertex_pixels`` from the two flat pixel indices on demand."""
 
-    def __init__(self, flat_in, flat_out):
-        self.flat_in, self.flat_out = flat_in, flat_out
+    def __init__(self, flat_in, flat_out, order):
+        self.flat_in, self.flat_out, self.order = flat_in, flat_out, order
 
     def __call__(self):
-        pixels = np.empty((self.flat_in.size, 2), dtype=np.int64)
-        np.minimum(self.flat_in, self.flat_out, out=pixels[:, 0])
-        np.maximum(self.flat_in, self.flat_out, out=pixels[:, 1])
+        flat_in, flat_out = self.flat_in[self.order], self.flat_out[self.order]
+        pixels = np.empty((self.order.size, 2), dtype=np.int64)
+        np.minimum(flat_in, flat_out, out=pixels[:, 0])
+        np.maximum(flat_in, flat_out, out=pixels[:, 1])
         return pixels
 
 
-def _clean_rings(vertices, flat_in, flat_out, offsets, closed, width):
+def _clean_rings(x, y, t, order, offsets, closed, width, height):
     """Merge consecutive coincident vertices and drop collapsed rings.
+
+    Parameters are the vertex coordinates `x`, `y` and crossing fractions
+    `t` per edge, and `order`, the edges ring after ring.  Returns the new
+    `order`, `offsets` and `closed`.
 
     Two vertices can only coincide on a pixel centre (values equal to iso,
     border closure, missing pixels): distinct grid edges have disjoint
     interiors.  So only the vertices whose coordinates are both integers are
-    examined, and each is identified by its pixel.  Closed rings need three
-    distinct vertices, open chains two.
+    examined (found cheaply from t, then confirmed on the coordinates), and
+    each is identified by its pixel.  Closed rings need three distinct
+    vertices, open chains two.
     """
-    n = len(vertices)
+    n = order.size
     if n == 0:
-        return vertices, flat_in, flat_out, offsets, closed
-    x, y = vertices[:, 0], vertices[:, 1]
-    on_centre = (x == np.rint(x)) & (y == np.rint(y))
+        return order, offsets, closed
+    # A vertex is on a pixel centre when t is 0 or 1, or so close to it that
+    # the coordinate rounds to an integer.
+    tolerance = 4 * np.finfo(np.float64).eps * (max(width, height) + 1)
+    near = (t <= tolerance) | (t >= 1.0 - tolerance)
+    if not near.any():
+        return order, offsets, closed
+    near_index = np.flatnonzero(near)
+    exact = (x[near_index] == np.rint(x[near_index])) & (y[near_index] == np.rint(y[near_index]))
+    on_centre_edge = np.zeros(t.size, dtype=bool)
+    on_centre_edge[near_index[exact]] = True
+    on_centre = on_centre_edge[order]
     candidates = np.flatnonzero(on_centre)
     if candidates.size == 0:
-        return vertices, flat_in, flat_out, offsets, closed
+        return order, offsets, closed
 
-    def centre_pixel(index):
-        return np.rint(y[index]).astype(np.int64) * width + np.rint(x[index]).astype(np.int64)
+    def centre_pixel(position):
+        edge = order[position]
+        return np.rint(y[edge]).astype(np.int64) * width + np.rint(x[edge]).astype(np.int64)
 
     lengths = np.diff(offsets)
     ring = np.searchsorted(offsets, candidates, side="right") - 1
@@ -259,6 +262,17 @@ def _clean_rings(vertices, flat_in, flat_out, offsets, closed, width):
     has_previous = ~is_start | closed[ring]
     pixel = centre_pixel(candidates)
     duplicate = has_previous & on_centre[previous] & (pixel == centre_pixel(previous))
+    # An open chain that ends where it starts is a closed ring: drop its
+    # last vertex and close it.
+    is_end = (candidates == offsets[ring + 1] - 1) & ~closed[ring]
+    if is_end.any():
+        ends = np.flatnonzero(is_end)
+        first = offsets[ring[ends]]
+        returns = on_centre[first] & (centre_pixel(first) == pixel[ends])
+        if returns.any():
+            duplicate[ends[returns]] = True
+            closed = closed.copy()
+            closed[ring[ends[returns]]] = True
 
     # Distinct points per ring: vertices off pixel centres are all distinct;
     # count the distinct centres only where that could matter.
@@ -269,12 +283,12 @@ def _clean_rings(vertices, flat_in, flat_out, offsets, closed, width):
     alive = (off_centre >= need) | suspect
     if suspect.any():
         pick = suspect[ring] & ~duplicate
-        key = np.unique(ring[pick] * (np.int64(width) * (int(y.max()) + 2)) + pixel[pick])
-        distinct_ring = key // (np.int64(width) * (int(y.max()) + 2))
-        distinct = off_centre + np.bincount(distinct_ring, minlength=lengths.size)
+        stride = np.int64(width) * (height + 1)
+        key = np.unique(ring[pick] * stride + pixel[pick])
+        distinct = off_centre + np.bincount(key // stride, minlength=lengths.size)
         alive &= distinct >= need
     if not duplicate.any() and alive.all():
-        return vertices, flat_in, flat_out, offsets, closed
+        return order, offsets, closed
 
     # Removed: the duplicates, and every vertex of a collapsed ring.  Their
     # number is usually tiny, so the kept vertices are copied as blocks.
@@ -290,10 +304,7 @@ def _clean_rings(vertices, flat_in, flat_out, offsets, closed, width):
     stops = np.concatenate([candidates[duplicate] + 1, offsets[dead + 1]])
     by_start = np.argsort(starts, kind="stable")
     kept = _complement_intervals(starts[by_start], stops[by_start], n)
-    return (
-        _take_intervals(vertices, kept), _take_intervals(flat_in, kept),
-        _take_intervals(flat_out, kept), new_offsets, closed[alive],
-    )
+    return _take_intervals(order, kept), new_offsets, closed[alive]
 
 
 def _complement_intervals(starts, stops, n):
@@ -311,6 +322,8 @@ def _take_intervals(array, blocks):
     many are gathered with one mask.
     """
     starts, stops = blocks
+    if starts.size == 0:
+        return array[:0]
     if starts.size <= 64:
         pieces = zip(starts.tolist(), stops.tolist(), strict=True)
         return np.concatenate([array[a:b] for a, b in pieces])
