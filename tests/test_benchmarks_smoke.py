@@ -1,0 +1,209 @@
+"""Smoke test of the benchmark suite and a check of its blog reference.
+
+The benchmark's timings are never asserted (they depend on the machine);
+what is checked is that ``benchmarks/run.py --quick`` runs every tool and
+writes its report, and that ``benchmarks/blog_reference.py`` is a correct
+marching squares: it must agree with contourpy's filled contours, an
+independent implementation, on total signed area and number of rings.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy import ndimage
+
+REPO = Path(__file__).resolve().parent.parent
+BENCHMARKS = REPO / "benchmarks"
+sys.path.insert(0, str(BENCHMARKS))
+
+import blog_reference  # noqa: E402
+import fields  # noqa: E402
+
+contourpy = pytest.importorskip("contourpy")
+
+#: Every tool the suite must run (the benchmark's specification).
+EXPECTED_TOOLS = [
+    "ours-separate",
+    "ours-join",
+    "ours-mean",
+    "ours-asymptotic",
+    "skimage",
+    "contourpy-serial-lines",
+    "contourpy-serial-filled",
+    "contourpy-threaded-lines",
+    "contourpy-threaded-filled",
+    "blog",
+    "floor",
+]
+QUICK_SIZES = [32, 48]
+
+
+@pytest.fixture(scope="module")
+def quick_run(tmp_path_factory):
+    """Run the quick suite once into a temporary folder."""
+    out = tmp_path_factory.mktemp("bench")
+    completed = subprocess.run(
+        [sys.executable, str(BENCHMARKS / "run.py"), "--quick", "--strict", "--out", str(out)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        cwd=str(out),
+    )
+    assert completed.returncode == 0, completed.stderr[-3000:]
+    return out, completed
+
+
+def _single(folder: Path, suffix: str) -> Path:
+    found = sorted(folder.glob(f"*{suffix}"))
+    assert len(found) == 1, f"expected one {suffix} file in {folder}, found {found}"
+    return found[0]
+
+
+def test_quick_run_writes_markdown_with_every_tool(quick_run):
+    out, completed = quick_run
+    markdown = _single(out, ".md").read_text()
+    for tool in EXPECTED_TOOLS:
+        assert f"| {tool} |" in markdown, f"{tool} has no row in the markdown"
+    for field_name in fields.FIELDS:
+        assert f"## Field `{field_name}`" in markdown
+    for size in QUICK_SIZES:
+        assert f"{size} × {size}" in markdown
+    assert "## Summary" in markdown
+    # The table is also printed.
+    assert "## Summary" in completed.stdout
+
+
+def test_quick_run_writes_png_naming_every_tool(quick_run):
+    out, _ = quick_run
+    png = _single(out, ".png")
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    from PIL import Image
+
+    with Image.open(png) as picture:
+        assert picture.size[0] > 300 and picture.size[1] > 200
+        description = picture.text.get("Description", "")
+    listed = description.removeprefix("tools: ").split(", ")
+    assert sorted(listed) == sorted(EXPECTED_TOOLS)
+
+
+def test_quick_run_measures_every_tool_at_every_size(quick_run):
+    out, _ = quick_run
+    payload = json.loads(_single(out, ".json").read_text())
+    records = payload["records"]
+    for field_name in fields.FIELDS:
+        for size in QUICK_SIZES:
+            here = {r["tool"]: r for r in records if r["field"] == field_name and r["size"] == size}
+            assert sorted(here) == sorted(EXPECTED_TOOLS), (field_name, size)
+            for record in here.values():
+                assert len(record["times"]) == 1 and record["median"] > 0
+                assert record["memory_multiple"] is not None and record["memory_multiple"] >= 0
+            ratios = payload["ratios"][field_name][str(size)]
+            assert ratios["floor"]["floor"] == pytest.approx(1.0)
+            # Tools that return closed rings (pad on, or filled contours) find
+            # the same regions when no saddle cell makes the rule matter.
+            if here["floor"]["saddle_cells"] == 0:
+                closed = [t for t in EXPECTED_TOOLS if t.startswith("ours-")]
+                closed += ["blog", "contourpy-serial-filled"]
+                assert len({here[t]["rings"] for t in closed}) == 1, {
+                    t: here[t]["rings"] for t in closed
+                }
+
+
+# ---------------------------------------------------------------------------
+# The blog reference against contourpy
+# ---------------------------------------------------------------------------
+
+
+def _contourpy_filled(image, iso):
+    """Return (total signed area, ring count) of contourpy's filled(iso, inf)."""
+    generator = contourpy.contour_generator(
+        z=image, name="serial", fill_type=contourpy.FillType.ChunkCombinedOffsetOffset
+    )
+    points, offsets, _outer = generator.filled(iso, np.inf)
+    if points[0] is None:
+        return 0.0, 0
+    pts, offs = points[0], offsets[0]
+    area = sum(blog_reference.signed_area(pts[offs[k] : offs[k + 1]]) for k in range(len(offs) - 1))
+    return area, len(offs) - 1
+
+
+def _reference_totals(image, iso, saddle):
+    result = blog_reference.blog_marching_squares(image, iso, saddle=saddle)
+    assert all(result.closed)
+    area = sum(blog_reference.signed_area(ring) for ring in result.ring_coordinates())
+    return area, len(result.rings), result
+
+
+def _smoothed(seed, size, sigma):
+    rng = np.random.default_rng(seed)
+    return ndimage.gaussian_filter(rng.standard_normal((size, size)), sigma)
+
+
+SMOOTH_FIELDS = {
+    "metaballs-40": (lambda: fields.metaballs(40, seed=3), 1.0),
+    "metaballs-off-centre-iso": (lambda: fields.metaballs(33, seed=5), 1.7),
+    "noise-48": (lambda: fields.smoothed_noise(48, seed=1), 0.0),
+    "noise-48-positive-iso": (lambda: fields.smoothed_noise(48, seed=2), 0.05),
+    "gaussian-bump-touching-border": (
+        lambda: np.exp(-((np.arange(30)[None, :] - 3.0) ** 2 + (np.arange(25)[:, None]) ** 2) / 60),
+        0.3,
+    ),
+}
+
+
+@pytest.mark.parametrize("name", sorted(SMOOTH_FIELDS))
+def test_blog_reference_matches_contourpy_filled(name):
+    make, iso = SMOOTH_FIELDS[name]
+    image = make()
+    expected_area, expected_rings = _contourpy_filled(image, iso)
+    assert expected_rings > 0
+    for saddle in ("separate", "join", "mean"):
+        area, rings, result = _reference_totals(image, iso, saddle)
+        if saddle == "mean" or not np.isin(result.cases, (5, 10)).any():
+            assert rings == expected_rings, saddle
+            assert area == pytest.approx(expected_area, rel=1e-9, abs=1e-9), saddle
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_blog_reference_mean_rule_matches_contourpy_on_saddles(seed):
+    # sigma 1 noise has saddle cells; contourpy resolves them by the mean of
+    # the four corners, as the reference's "mean" rule does.
+    image = _smoothed(seed, 48, 1.0)
+    expected_area, expected_rings = _contourpy_filled(image, 0.0)
+    area, rings, result = _reference_totals(image, 0.0, "mean")
+    assert np.isin(result.cases, (5, 10)).sum() > 0
+    assert rings == expected_rings
+    assert area == pytest.approx(expected_area, rel=1e-9)
+    # The other rules give other regions there, so the comparison has teeth.
+    other = [_reference_totals(image, 0.0, rule)[0] for rule in ("separate", "join")]
+    assert min(abs(a - expected_area) for a in other) > 1e-6
+
+
+def test_blog_reference_cases_match_direct_computation():
+    image = _smoothed(7, 20, 1.0)
+    result = blog_reference.blog_marching_squares(image, 0.1)
+    outside = (image <= 0.1).astype(np.uint8)
+    direct = (
+        outside[1:, :-1] * 1 + outside[1:, 1:] * 2 + outside[:-1, 1:] * 4 + outside[:-1, :-1] * 8
+    )
+    np.testing.assert_array_equal(result.cases, direct)
+
+
+def test_blog_reference_rings_are_oriented_and_lie_in_the_image():
+    image = _smoothed(3, 40, 1.5)
+    result = blog_reference.blog_marching_squares(image, 0.0, saddle="mean")
+    inside = image > 0.0
+    areas = np.array([blog_reference.signed_area(ring) for ring in result.ring_coordinates()])
+    assert (areas != 0).all()
+    # Inside pixels minus holes: the total is positive and close to the count
+    # of inside pixels for a smooth field.
+    assert areas.sum() > 0
+    assert abs(areas.sum() - inside.sum()) < 0.15 * inside.sum()
+    assert result.vertices.min() >= 0
+    assert (result.vertices.max(axis=0) <= np.array(image.shape[::-1]) - 1).all()
