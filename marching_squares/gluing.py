@@ -152,27 +152,53 @@ def glue_rings(successor):
     return order, offsets, closed
 
 
-def _glue_cycles(successor: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _glue_cycles(successor: np.ndarray, starts=None) -> tuple[np.ndarray, np.ndarray]:
     """:func:`glue_rings` for a permutation (every ring closed).
 
-    Each vertex gets two edges, first to its successor and then to the next
-    vertex by index; depth-first search from vertex 0 then walks each cycle
-    completely before the index edges lead it to the next unvisited vertex.
+    Parameters
+    ----------
+    successor : ndarray of int, shape (N,)
+        A permutation.
+    starts : ndarray of int, optional
+        Vertices such that every cycle contains at least one of them (the
+        kernel passes one candidate per ring, see Notes).  Default: all.
+
+    Notes
+    -----
+    The graph is the permutation plus a spine of auxiliary nodes, one per
+    start candidate: spine node k points first at candidate k, then at spine
+    node k + 1.  Depth-first search from spine node 0 therefore walks each
+    cycle completely, from the first candidate on it, before it moves on.
+
+    In marching squares every ring has such a candidate among the edges
+    that run from a cell's bottom side to its right side or back: in the
+    ring's top row, its leftmost cell cannot be left through the top or the
+    left side.  Passing only those (about one edge in seven) keeps the graph
+    small.
     """
     n = successor.size
-    indices = np.empty(2 * n, dtype=np.int32)
-    indices[0::2] = successor
-    indices[1::2] = np.arange(1, n + 1, dtype=np.int32)
-    indices[-1] = 0  # the last vertex has no next; vertex 0 is visited first
-    indptr = np.arange(0, 2 * n + 1, 2, dtype=np.int32)
-    graph = csr_matrix((np.ones(2 * n), indices, indptr), shape=(n, n))
-    order = depth_first_order(graph, 0, directed=True, return_predecessors=False)
-    if order.size != n:  # pragma: no cover - guaranteed by the index edges
-        raise RuntimeError("ring traversal failed: not every vertex was reached")
+    if starts is None:
+        starts = np.arange(n)
+    m = starts.size
+    indices = np.empty(n + 2 * m - 1, dtype=np.int32)
+    indices[:n] = successor
+    spine = indices[n:]
+    spine[0::2] = starts
+    spine[1::2] = np.arange(n + 1, n + m, dtype=np.int32)
+    indptr = np.empty(n + m + 1, dtype=np.int32)
+    indptr[: n + 1] = np.arange(n + 1, dtype=np.int32)
+    indptr[n + 1 :] = np.arange(n + 2, n + 2 * m + 1, 2, dtype=np.int32)
+    indptr[-1] = indices.size
+    graph = csr_matrix((np.ones(indices.size), indices, indptr), shape=(n + m, n + m))
+    nodes = depth_first_order(graph, n, directed=True, return_predecessors=False)
+    order = nodes[nodes < n]
+    if order.size != n:
+        raise RuntimeError("ring traversal failed: a ring has no start candidate")
     # A new ring starts wherever the next vertex is not the successor.
     breaks = np.flatnonzero(successor[order[:-1]] != order[1:]) + 1
-    offsets = np.concatenate([[0], breaks, [n]]).astype(np.int64)
-    # Invariant: every ring closes on itself.
+    offsets = np.empty(breaks.size + 2, dtype=np.int64)
+    offsets[0], offsets[1:-1], offsets[-1] = 0, breaks, n
+    # Invariant: every ring closes on itself (R checks, cheap).
     if np.any(successor[order[offsets[1:] - 1]] != order[offsets[:-1]]):
         raise RuntimeError("ring traversal failed: a ring does not close on itself")
     return order.astype(np.int64), offsets

@@ -8,15 +8,22 @@ from . import case_table
 from ._options import SaddleRule, as_option
 from ._validation import as_image, as_iso
 from .border import padded_inside, split_at_border
+from .case_table import BOTTOM, RIGHT
 from .contours import Contours
 from .dual_grid import cases_at, cell_cases, crossed_cells
-from .gluing import glue_rings, link_cell_edges
+from .gluing import _glue_cycles, link_cell_edges
 from .interpolation import edge_fraction
 from .saddles import resolve_saddles
 
 __all__ = ["marching_squares"]
 
 _EDGES = case_table.edge_lookup()
+#: Edges between a cell's bottom and right sides.  Every ring has one: in the
+#: ring's top row of cells, its leftmost cell can be left neither through the
+#: top nor through the left side.  They seed the ring traversal.
+_RING_SEED = ((_EDGES["from_side"] == BOTTOM) & (_EDGES["to_side"] == RIGHT)) | (
+    (_EDGES["from_side"] == RIGHT) & (_EDGES["to_side"] == BOTTOM)
+)
 
 
 def marching_squares(image, iso, *, interpolate=True, pad=True, saddle="mean") -> Contours:
@@ -153,7 +160,7 @@ def marching_squares(image, iso, *, interpolate=True, pad=True, saddle="mean") -
 
     # Step 3b and 5: link every edge to the next one and glue the rings.
     successor = link_cell_edges(edge_cell, cells, to_side, from_side, padded_width)
-    order, offsets, _ = glue_rings(successor)
+    order, offsets = _glue_cycles(successor, np.flatnonzero(_RING_SEED.take(entry)))
 
     # Step 4: the vertex of each edge lies on the grid edge it starts from,
     # between that side's outside corner and its inside corner.
