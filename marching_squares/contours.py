@@ -36,8 +36,10 @@ class Contours:
     vertex_pixels : ndarray of int64, shape (N, 2)
         The two flat pixel indices (``row * W + column``) of the input image
         that each vertex lies between, the smaller first.  A vertex that
-        closes a ring along the border, or next to a missing pixel, lies on a
-        pixel centre: both entries are that pixel.
+        closes a ring along the image border lies on a border pixel's centre
+        and has no second pixel: both entries are that pixel.  A vertex next
+        to a NaN or masked pixel lies on the valid pixel's centre; its entries
+        are the valid and the missing pixel, the grid edge it lies on.
     cases : ndarray of uint8, shape (H - 1, W - 1)
         The case number of every cell of the dual grid (saddles are 5 and
         10 whatever the rule).
