@@ -270,16 +270,18 @@ def _clean_rings(x, y, t, order, offsets, closed, width, height):
     pixel = centre_pixel(candidates)
     duplicate = has_previous & on_centre[previous] & (pixel == centre_pixel(previous))
     # An open chain that ends where it starts is a closed ring: drop its
-    # last vertex and close it.
-    is_end = (candidates == offsets[ring + 1] - 1) & ~closed[ring]
-    if is_end.any():
-        ends = np.flatnonzero(is_end)
-        first = offsets[ring[ends]]
-        returns = on_centre[first] & (centre_pixel(first) == pixel[ends])
+    # last kept vertex and close it.
+    open_rings = np.flatnonzero(~closed)
+    if open_rings.size:
+        first = offsets[open_rings]
+        last = offsets[open_rings + 1] - 1
+        last_kept = _before_trailing_run(candidates[duplicate], last)
+        returns = (last_kept > first) & on_centre[first] & on_centre[last_kept]
+        returns[returns] = centre_pixel(first[returns]) == centre_pixel(last_kept[returns])
         if returns.any():
-            duplicate[ends[returns]] = True
+            duplicate[np.searchsorted(candidates, last_kept[returns])] = True
             closed = closed.copy()
-            closed[ring[ends[returns]]] = True
+            closed[open_rings[returns]] = True
 
     # Distinct points per ring: vertices off pixel centres are all distinct;
     # count the distinct centres only where that could matter.
@@ -312,6 +314,21 @@ def _clean_rings(x, y, t, order, offsets, closed, width, height):
     by_start = np.argsort(starts, kind="stable")
     kept = _complement_intervals(starts[by_start], stops[by_start], n)
     return _take_intervals(order, kept), new_offsets, closed[alive]
+
+
+def _before_trailing_run(dropped, last):
+    """For each position in `last`, the last position not in `dropped` up to it.
+
+    `dropped` is sorted; a run of consecutive dropped positions ending at a
+    ring's last vertex is stepped over.
+    """
+    if dropped.size == 0:
+        return last
+    run_start = np.ones(dropped.size, dtype=bool)
+    run_start[1:] = dropped[1:] != dropped[:-1] + 1
+    run_first = dropped[run_start][np.cumsum(run_start) - 1]
+    at = np.minimum(np.searchsorted(dropped, last), dropped.size - 1)
+    return np.where(dropped[at] == last, run_first[at] - 1, last)
 
 
 def _complement_intervals(starts, stops, n):
