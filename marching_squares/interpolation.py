@@ -56,10 +56,13 @@ def edge_fraction(value_out, value_in, iso, *, interpolate: bool = True) -> np.n
     value_in = np.asarray(value_in, dtype=np.float64)
     if not interpolate:
         return np.where(np.isnan(value_out), 1.0, 0.5)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        t = (iso - value_out) / (value_in - value_out)
-    bad = ~np.isfinite(t)
-    if bad.any():
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        t = np.subtract(iso, value_out)
+        t /= value_in - value_out
+    # With value_out <= iso < value_in the result is finite or NaN (never
+    # inf), and finite values lie in [0, 1]: one sum detects any NaN.
+    if np.isnan(np.add.reduce(t)):
+        bad = np.isnan(t)
         # Only the edges with a non-finite end or iso end up here.
         out, inn = value_out[bad], value_in[bad]
         fixed = np.where(out == -np.inf, np.where(inn == np.inf, 0.5, 1.0), 0.0)
