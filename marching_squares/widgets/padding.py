@@ -1,0 +1,248 @@
+"""Experiment of notebook 07: what padding does at the image border.
+
+:func:`padding_explorer` shows the shapes of
+:func:`~marching_squares.shapes.border_shapes` (or any image) contoured with
+and without padding.  Without padding, every outline that reaches the image
+border stays an open chain whose two ends dangle on the border; with
+padding, every outline closes along the centres of the border pixels and
+the filled area is the one that contourpy's ``filled(iso, inf)`` covers.
+
+The module also holds the small pure helpers the notebook uses to talk about
+the border: :func:`border_points` (which vertices close a ring along the
+border) and :func:`contourpy_filled_area` (the area of the independent
+oracle).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import ipywidgets
+import numpy as np
+from matplotlib.figure import Figure
+
+from .. import marching_squares
+from .._validation import as_image
+from ..contours import Contours
+from ..plotting import draw_image_outline, image_axes, plot_contours, plot_field
+from ..shapes import BORDER_SHAPES_ISO, border_shapes
+from ._base import Experiment
+
+__all__ = [
+    "PaddingResult",
+    "PaddingExperiment",
+    "padding_explorer",
+    "border_points",
+    "contourpy_filled_area",
+]
+
+
+def border_points(contours: Contours) -> np.ndarray:
+    """Mark the vertices that close a ring along the image border.
+
+    With ``pad=True`` a vertex whose grid edge leads into the padding is put
+    on the centre of the border pixel, so both of its ``vertex_pixels`` are
+    that pixel.  Vertices next to NaN pixels are marked the same way.
+
+    Parameters
+    ----------
+    contours : Contours
+
+    Returns
+    -------
+    ndarray of bool, shape (N,)
+        True for the vertices that sit on a pixel centre by border closure.
+
+    Examples
+    --------
+    >>> image = np.zeros((3, 4)); image[:, :2] = 1.0     # touches the left border
+    >>> c = marching_squares(image, 0.5)
+    >>> c.vertices[border_points(c)].tolist()
+    [[0.0, 0.0], [1.0, 0.0], [1.0, 2.0], [0.0, 2.0], [0.0, 1.0]]
+    """
+    pixels = np.asarray(contours.vertex_pixels)
+    return pixels[:, 0] == pixels[:, 1]
+
+
+def contourpy_filled_area(image, iso: float) -> float:
+    """Area of the region that contourpy's ``filled(iso, inf)`` covers.
+
+    This is an oracle independent of this package: contourpy (a dependency
+    of Matplotlib) fills the region ``iso < z <= inf`` of the image, with
+    pixel centres at integer coordinates as here.
+
+    Parameters
+    ----------
+    image : array_like, shape (H, W)
+        Real data; NaN pixels are masked out.
+    iso : float
+        The lower level.
+
+    Returns
+    -------
+    float
+        The sum of the signed (shoelace) areas of contourpy's polygons:
+        outer boundaries count positive, holes negative.
+
+    Examples
+    --------
+    >>> image = np.zeros((4, 4)); image[1:3, 1:3] = 1.0
+    >>> contourpy_filled_area(image, 0.5)
+    3.5
+    """
+    import contourpy
+
+    values, invalid = as_image(image)
+    z = values.astype(np.float64)
+    if invalid is not None:
+        z = np.ma.masked_array(z, mask=invalid)
+    generator = contourpy.contour_generator(z=z, fill_type="OuterOffset")
+    points, offsets = generator.filled(float(iso), np.inf)
+    total = 0.0
+    for polygon, bounds in zip(points, offsets, strict=True):
+        # contourpy repeats the first point of every ring, so the shoelace
+        # terms between consecutive points close each ring; only the terms
+        # that jump from one ring to the next are dropped.
+        x, y = polygon[:, 0], polygon[:, 1]
+        cross = x[:-1] * y[1:] - x[1:] * y[:-1]
+        keep = np.ones(cross.size, dtype=bool)
+        keep[bounds[1:-1] - 1] = False
+        total += 0.5 * float(cross[keep].sum())
+    return total
+
+
+@dataclass(frozen=True)
+class PaddingResult:
+    """What :class:`PaddingExperiment` computes for one setting.
+
+    Attributes
+    ----------
+    contours : Contours
+        ``marching_squares(image, iso, pad=pad)``.
+    pad : bool
+    iso : float
+    n_open, n_closed : int
+        Number of open chains and of closed rings.
+    area : float or None
+        Total signed area of the closed rings (None when some are open,
+        since an open chain has no interior).
+    oracle_area : float or None
+        contourpy's ``filled(iso, inf)`` area, computed with ``pad=True``.
+    """
+
+    contours: Contours
+    pad: bool
+    iso: float
+    n_open: int
+    n_closed: int
+    area: float | None
+    oracle_area: float | None
+
+    def summary(self) -> str:
+        """One line saying what the figure shows."""
+        if self.n_open:
+            return (
+                f"pad={self.pad}: {len(self.contours)} chains, {self.n_open} open "
+                f"(red ends dangle on the border), {self.n_closed} closed"
+            )
+        text = f"pad={self.pad}: {self.n_closed} closed rings, area {self.area:.1f}"
+        if self.oracle_area is not None:
+            text += f" (contourpy: {self.oracle_area:.1f})"
+        return text
+
+
+class PaddingExperiment(Experiment):
+    """Toggle padding and move the iso value on shapes cut by the border.
+
+    Controls: ``pad`` (toggle) and ``iso`` (slider).
+    """
+
+    def __init__(self, image=None, iso=None, figsize=(7.0, 4.2)):
+        self.image = border_shapes() if image is None else np.asarray(image, dtype=float)
+        iso = BORDER_SHAPES_ISO if iso is None else float(iso)
+        finite = self.image[np.isfinite(self.image)]
+        low, high = float(finite.min()), float(finite.max())
+        step = (high - low) / 100.0 or 0.01
+        controls = {
+            "pad": ipywidgets.ToggleButton(
+                value=False, description="pad", tooltip="pad the mask with outside pixels"
+            ),
+            "iso": ipywidgets.FloatSlider(
+                value=iso,
+                min=low + step,
+                max=high - step,
+                step=step,
+                description="iso",
+                continuous_update=False,
+                readout_format=".2f",
+            ),
+        }
+        self.figure = Figure(figsize=figsize)
+        self.ax = self.figure.add_subplot()
+        image_axes(self.ax, self.image.shape, margin=1.5)
+        plot_field(self.ax, self.image, cmap="Greys", alpha=0.35)
+        draw_image_outline(self.ax, self.image.shape, color="0.3", linewidth=1.0)
+        self.title = self.ax.set_title("", fontsize=10)
+        self.contour_artists = {}
+        self.figure.subplots_adjust(left=0.02, right=0.98, bottom=0.02, top=0.92)
+        super().__init__(controls, self.figure)
+
+    def compute(self, pad, iso) -> PaddingResult:
+        """Contour the image with or without padding (pure)."""
+        contours = marching_squares(self.image, iso, pad=bool(pad))
+        n_open = int((~contours.closed).sum())
+        n_closed = len(contours) - n_open
+        area = None if n_open else float(contours.signed_areas().sum())
+        oracle = contourpy_filled_area(self.image, iso) if pad else None
+        return PaddingResult(contours, bool(pad), float(iso), n_open, n_closed, area, oracle)
+
+    def draw(self, result: PaddingResult) -> None:
+        """Replace the contour artists and the title."""
+        for artist in _flatten(self.contour_artists):
+            artist.remove()
+        self.contour_artists = plot_contours(
+            self.ax, result.contours, colors="auto", alpha=0.75, linewidth=1.5
+        )
+        self.title.set_text(result.summary())
+
+
+def _flatten(artists: dict) -> list:
+    """All artists of a :func:`plot_contours` result, in one list."""
+    flat = []
+    for value in artists.values():
+        if value is None:
+            continue
+        if isinstance(value, list):
+            flat.extend(value)
+        else:
+            flat.append(value)
+    return flat
+
+
+def padding_explorer(image=None, iso=None) -> PaddingExperiment:
+    """Return the padding experiment of notebook 07.
+
+    Parameters
+    ----------
+    image : array_like, shape (H, W), optional
+        Default :func:`~marching_squares.shapes.border_shapes`.
+    iso : float, optional
+        Initial iso value.  Default
+        :data:`~marching_squares.shapes.BORDER_SHAPES_ISO`.
+
+    Returns
+    -------
+    PaddingExperiment
+        Display it (leave it as the last expression of a cell).
+
+    Examples
+    --------
+    In a notebook cell:
+
+    >>> experiment = padding_explorer()  # doctest: +SKIP
+    >>> experiment.controls["pad"].value = True  # doctest: +SKIP
+    >>> experiment.result.n_open  # doctest: +SKIP
+    0
+    >>> experiment  # doctest: +SKIP
+    """
+    return PaddingExperiment(image, iso)

@@ -1,0 +1,376 @@
+"""The experiments of notebooks 07 to 09: compute is right, draw follows it.
+
+Each experiment is built without a front end (ipywidgets works headless),
+its controls are set like a reader would, and then
+
+* the result of ``compute`` is checked against independent oracles: the
+  cell-by-cell inside area and saddle decisions of ``tests/geometry.py``,
+  contourpy's filled area, ``scipy.ndimage.label`` for connected pieces, a
+  fine sampling of the bilinear interpolant, and a fresh run of the
+  metaball simulation,
+* the figure's artists are checked to show that result, and
+* ``updates`` counts one update per change.
+"""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from geometry import bilinear_saddle_value, inside_area, saddle_joined, shoelace  # noqa: E402
+from scipy.ndimage import gaussian_filter, label  # noqa: E402
+
+pytest.importorskip("ipywidgets")
+
+from marching_squares import marching_squares  # noqa: E402
+from marching_squares.metaballs import DEFAULT_ISO, Metaballs  # noqa: E402
+from marching_squares.saddles import SADDLE_RULES  # noqa: E402
+from marching_squares.shapes import BORDER_SHAPES_ISO, border_shapes  # noqa: E402
+from marching_squares.widgets import Experiment  # noqa: E402
+from marching_squares.widgets.metaballs import (  # noqa: E402
+    animate_metaballs,
+    count_blobs,
+    metaball_explorer,
+)
+from marching_squares.widgets.padding import (  # noqa: E402
+    border_points,
+    contourpy_filled_area,
+    padding_explorer,
+)
+from marching_squares.widgets.saddles import (  # noqa: E402
+    bilinear_patch,
+    bilinear_saddle,
+    cell_image,
+    plot_rule_comparison,
+    saddle_explorer,
+)
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    yield
+    plt.close("all")
+
+
+def on_grid_border(points, shape):
+    height, width = shape
+    x, y = np.asarray(points, dtype=float).reshape(-1, 2).T
+    return (x == 0) | (x == width - 1) | (y == 0) | (y == height - 1)
+
+
+def path_count(artists):
+    """Number of filled PathPatches and line segments drawn by plot_contours."""
+    fills = len(artists["fills"])
+    lines = sum(len(collection.get_segments()) for collection in artists["lines"])
+    return fills, lines
+
+
+# -- notebook 07: padding ----------------------------------------------------------
+
+
+def test_contourpy_filled_area_matches_hand_computed_shapes():
+    # A 2 x 2 block of ones in zeros at iso 0.5: a square of side 2 minus
+    # four corner triangles of area 1/8 each.
+    block = np.zeros((4, 4))
+    block[1:3, 1:3] = 1.0
+    assert contourpy_filled_area(block, 0.5) == pytest.approx(3.5)
+    # A 5 x 5 block with a one-pixel hole: octagon minus the hole's diamond.
+    frame = np.zeros((7, 7))
+    frame[1:6, 1:6] = 1.0
+    frame[3, 3] = 0.0
+    assert contourpy_filled_area(frame, 0.5) == pytest.approx(5.0**2 - 4 * 0.125 - 0.5)
+    # Independent of the library: the cell-by-cell area of tests/geometry.py.
+    field = border_shapes((20, 30))
+    assert contourpy_filled_area(field, 0.5) == pytest.approx(inside_area(field, 0.5))
+
+
+def test_border_points_are_the_closure_vertices():
+    image = border_shapes((30, 45))
+    closed = marching_squares(image, BORDER_SHAPES_ISO)
+    flags = border_points(closed)
+    assert flags.any()
+    # Closure vertices lie on the border pixel centres (both coordinates integer).
+    points = closed.vertices[flags]
+    assert on_grid_border(points, image.shape).all()
+    assert np.array_equal(points, np.round(points))
+    # Without padding, no vertex sits on a pixel centre here and none is marked.
+    chains = marching_squares(image, BORDER_SHAPES_ISO, pad=False)
+    assert not border_points(chains).any()
+
+
+def test_padding_explorer_starts_unpadded_with_open_chains():
+    experiment = padding_explorer()
+    assert isinstance(experiment, Experiment)
+    first = next(iter(experiment.controls.values()))
+    assert first is experiment.controls["pad"] and first.value is False
+    result = experiment.result
+    image = border_shapes()
+    expected = marching_squares(image, BORDER_SHAPES_ISO, pad=False)
+    assert np.array_equal(result.contours.vertices, expected.vertices)
+    assert result.n_open == int((~result.contours.closed).sum()) > 0
+    assert result.area is None and result.oracle_area is None
+    # Every open chain starts and ends on the border of the dual grid.
+    for ring, is_closed in zip(result.contours, result.contours.closed, strict=True):
+        if not is_closed:
+            assert on_grid_border(ring[[0, -1]], image.shape).all()
+    # Drawn as lines with marked ends, one fill for the one closed ring.
+    fills, lines = path_count(experiment.contour_artists)
+    assert lines == len(result.contours)
+    assert len(experiment.contour_artists["ends"].get_offsets()) == 2 * result.n_open
+    assert "open" in experiment.title.get_text()
+    assert experiment.updates == 1
+
+
+def test_padding_toggle_closes_every_ring_with_contourpy_area():
+    experiment = padding_explorer()
+    old_ends = experiment.contour_artists["ends"]
+    experiment.controls["pad"].value = True
+    assert experiment.updates == 2
+    result = experiment.result
+    assert result.n_open == 0 and result.contours.closed.all()
+    vertices = result.contours.vertices
+    height, width = border_shapes().shape
+    assert ((vertices >= 0) & (vertices <= [width - 1, height - 1])).all()
+    # Areas: by hand (shoelace of every ring), contourpy, and the closed rings.
+    by_hand = sum(shoelace(ring) for ring in result.contours)
+    assert result.area == pytest.approx(by_hand)
+    assert result.oracle_area == pytest.approx(by_hand, rel=1e-12)
+    # The figure now shows filled shapes and no dangling ends.
+    assert experiment.contour_artists["ends"] is None
+    assert old_ends.axes is None  # removed from the axes
+    assert len(experiment.contour_artists["fills"]) > 0
+    assert "closed rings" in experiment.title.get_text()
+
+
+def test_padding_iso_slider_changes_contours():
+    experiment = padding_explorer()
+    experiment.controls["pad"].value = True
+    area_before = experiment.result.area
+    experiment.controls["iso"].value = 0.3
+    assert experiment.updates == 3
+    assert experiment.result.iso == pytest.approx(0.3)
+    assert experiment.result.area > area_before  # lower iso, more inside
+    assert experiment.result.area == pytest.approx(contourpy_filled_area(border_shapes(), 0.3))
+
+
+def test_padding_explorer_accepts_other_images():
+    image = np.zeros((6, 8))
+    image[:3, :3] = 1.0  # covers the top-left corner
+    experiment = padding_explorer(image, iso=0.5)
+    experiment.controls["pad"].value = True
+    rings = experiment.result.contours
+    assert len(rings) == 1
+    assert (rings[0] == [0.0, 0.0]).all(axis=1).any()  # through the corner pixel centre
+
+
+# -- notebook 08: saddles -------------------------------------------------------
+
+
+def test_cell_image_and_bilinear_patch_corners():
+    values = (1.0, 2.0, 3.0, 4.0)  # A, B, C, D
+    assert np.array_equal(cell_image(values), [[4.0, 3.0], [1.0, 2.0]])
+    patch = bilinear_patch(values, samples=11)
+    assert patch[0, 0] == 4.0 and patch[0, -1] == 3.0
+    assert patch[-1, 0] == 1.0 and patch[-1, -1] == 2.0
+    assert patch[5, 5] == pytest.approx(np.mean(values))  # centre = mean
+    with pytest.raises(ValueError, match="4 corner values"):
+        cell_image([1.0, 2.0])
+
+
+def test_bilinear_saddle_is_a_critical_point():
+    rng = np.random.default_rng(1)
+    for _ in range(50):
+        a, b, c, d = rng.uniform(-1, 1, size=4)
+        x, y, value = bilinear_saddle((a, b, c, d))
+
+        def f(u, v, a=a, b=b, c=c, d=d):
+            return d * (1 - u) * (1 - v) + c * u * (1 - v) + a * (1 - u) * v + b * u * v
+
+        h = 1e-6
+        assert (f(x + h, y) - f(x - h, y)) / (2 * h) == pytest.approx(0.0, abs=1e-6)
+        assert (f(x, y + h) - f(x, y - h)) / (2 * h) == pytest.approx(0.0, abs=1e-6)
+        assert value == pytest.approx(f(x, y))
+        assert value == pytest.approx(bilinear_saddle_value(d, c, a, b))
+    assert bilinear_saddle((0.0, 1.0, 1.0, 0.0)) is None  # no xy term
+
+
+def test_saddle_explorer_default_cell_splits_mean_and_asymptotic():
+    experiment = saddle_explorer()
+    assert list(experiment.controls) == ["a", "b", "c", "d", "rule"]
+    result = experiment.result
+    assert result.case == 5 and result.is_saddle
+    assert result.rule == "asymptotic" and result.joined is False
+    named = dict(zip("ABCD", result.values, strict=True))
+    assert saddle_joined(named, 0.0, "asymptotic") is False
+    assert saddle_joined(named, 0.0, "mean") is True
+    experiment.controls["rule"].value = "mean"
+    assert experiment.updates == 2
+    assert experiment.result.joined is True
+    # The edges that marching squares draws follow the rule: joined case 5
+    # cuts off the outside corners A and C.
+    segments = experiment.cell_lines.get_segments()
+    assert len(segments) == 2
+    assert "joined" in experiment.info.get_text()
+
+
+@pytest.mark.parametrize("rule", SADDLE_RULES)
+def test_saddle_compute_matches_independent_decisions(rule):
+    experiment = saddle_explorer(rule=rule)
+    rng = np.random.default_rng(2)
+    seen = 0
+    for _ in range(200):
+        a, b, c, d = rng.uniform(-1, 1, size=4)
+        result = experiment.compute(a=a, b=b, c=c, d=d, rule=rule)
+        inside = np.array([a, b, c, d]) > 0
+        weights = np.array([1, 2, 4, 8])
+        assert result.case == int(weights[~inside].sum())
+        if result.is_saddle:
+            expected = saddle_joined({"A": a, "B": b, "C": c, "D": d}, 0.0, rule)
+            if expected is not None:
+                assert result.joined is expected
+                seen += 1
+    assert seen > 20
+
+
+def test_saddle_patch_lines_follow_the_interpolant():
+    experiment = saddle_explorer()
+    result = experiment.result
+    values = result.values
+    a, b, c, d = values
+    # Every point of the drawn iso line is (nearly) at iso on the interpolant.
+    for line in result.patch_lines:
+        x, y = line[:, 0], line[:, 1]
+        f = d * (1 - x) * (1 - y) + c * x * (1 - y) + a * (1 - x) * y + b * x * y
+        assert np.abs(f).max() < 0.02
+    # Two branches when the interpolant keeps the inside corners apart ...
+    assert len(result.patch_lines) == 2
+    assert label(bilinear_patch(values, 201) > 0)[1] == 2
+    # ... and the same topology when they are joined.
+    joined = experiment.compute(a=-0.3, b=1.0, c=-0.3, d=0.5, rule="asymptotic")
+    assert joined.joined
+    assert label(bilinear_patch(joined.values, 201) > 0)[1] == 1
+
+
+def test_saddle_slider_redraws_patch_and_glyph():
+    experiment = saddle_explorer()
+    before = np.array(experiment.image.get_array())
+    old_glyph = experiment.glyph["corners"]
+    old_lines = [s.copy() for s in experiment.iso_lines.get_segments()]
+    experiment.controls["a"].value = 0.5  # A inside: case 4, no saddle
+    assert experiment.updates == 2
+    result = experiment.result
+    assert result.case == 4 and not result.is_saddle and not result.joined
+    assert not np.array_equal(before, np.array(experiment.image.get_array()))
+    assert np.allclose(np.array(experiment.image.get_array()), result.patch)
+    assert old_glyph.axes is None and experiment.glyph["corners"].axes is experiment.cell_ax
+    new_lines = experiment.iso_lines.get_segments()
+    assert len(new_lines) != len(old_lines) or any(
+        not np.array_equal(p, q) for p, q in zip(old_lines, new_lines, strict=True)
+    )
+    assert "not a saddle" in experiment.info.get_text()
+
+
+def test_saddle_compute_keeps_nan_corner_separate():
+    experiment = saddle_explorer(rule="join")
+    result = experiment.compute(a=np.nan, b=1.0, c=-1.0, d=1.0, rule="join")
+    assert result.case == 5 and result.is_saddle and result.joined is False
+    assert result.saddle is None and result.patch_lines == []
+
+
+def test_plot_rule_comparison_counts_rings_per_rule():
+    field = gaussian_filter(np.random.default_rng(0).standard_normal((24, 32)), 1.0)
+    fig, axes = plt.subplots(1, 4)
+    results = plot_rule_comparison(axes, field, 0.0)
+    assert [c.saddle for c in results] == list(SADDLE_RULES)
+    for ax, contours in zip(axes, results, strict=True):
+        assert ax.get_title().endswith(f"{len(contours)} rings")
+    # "separate" outer rings are 4-connected groups, "join" 8-connected ones.
+    separate, join = results[0], results[1]
+    assert count_blobs(separate) == label(field > 0)[1]
+    assert count_blobs(join) == label(field > 0, structure=np.ones((3, 3)))[1]
+
+
+# -- notebook 09: metaballs -------------------------------------------------------
+
+
+def test_count_blobs_counts_outer_rings_only():
+    image = np.zeros((9, 9))
+    image[1:8, 1:8] = 1.0
+    image[3:6, 3:6] = 0.0  # a hole
+    image[4, 4] = 1.0  # a dot inside the hole
+    contours = marching_squares(image, 0.5)
+    assert len(contours) == 3 and count_blobs(contours) == 2
+
+
+def test_metaball_explorer_frame_matches_a_fresh_simulation():
+    experiment = metaball_explorer()
+    assert next(iter(experiment.controls)) == "iso"
+    shape = experiment.shape
+    balls = Metaballs.random(8, width=shape[1] - 1.0, height=shape[0] - 1.0, seed=0)
+    frames = list(balls.frames(13, dt=experiment.dt, shape=shape))
+    experiment.play.value = 12  # the play button drives the frame slider
+    assert experiment.controls["frame"].value == 12
+    assert experiment.updates == 2
+    result = experiment.result
+    assert result.frame == 12 and result.time == pytest.approx(12 * experiment.dt)
+    assert np.array_equal(result.positions, frames[12][0])
+    assert np.array_equal(result.field, frames[12][1])
+    expected = marching_squares(frames[12][1], DEFAULT_ISO)
+    assert np.array_equal(result.contours.vertices, expected.vertices)
+    # Going back gives the same frame as computing it afresh.
+    experiment.controls["frame"].value = 3
+    assert np.array_equal(experiment.result.field, frames[3][1])
+    assert experiment.play.value == 3  # the link works both ways
+
+
+def test_metaball_blobs_match_connected_pixel_groups():
+    experiment = metaball_explorer()
+    for frame in (0, 5, 17):
+        result = experiment.compute(iso=DEFAULT_ISO, n_balls=8, frame=frame)
+        separate = marching_squares(result.field, DEFAULT_ISO, saddle="separate")
+        assert count_blobs(separate) == label(result.field > DEFAULT_ISO)[1]
+        assert result.blobs == sum(shoelace(ring) > 0 for ring in result.contours)
+
+
+def test_metaball_controls_redraw():
+    experiment = metaball_explorer()
+    image_before = np.array(experiment.image.get_array())
+    dots_before = experiment.dots.get_offsets().copy()
+    experiment.controls["n_balls"].value = 3
+    assert experiment.updates == 2
+    assert experiment.result.positions.shape == (3, 2)
+    assert len(experiment.dots.get_offsets()) == 3
+    assert not np.array_equal(image_before, np.array(experiment.image.get_array()))
+    assert len(dots_before) == 8
+    area_before = experiment.result.contours.signed_areas().sum()
+    fills_before = experiment.contour_artists["fills"][0]
+    experiment.controls["iso"].value = 0.5
+    assert experiment.updates == 3
+    assert experiment.result.contours.iso == 0.5
+    assert experiment.result.contours.signed_areas().sum() > area_before
+    assert fills_before.axes is None  # old contours removed
+    assert experiment.title.get_text().startswith("t = 0.0")
+
+
+def test_metaball_system_at_rejects_negative_frames():
+    experiment = metaball_explorer()
+    with pytest.raises(ValueError, match="-1"):
+        experiment.system_at(8, -1)
+
+
+def test_animate_metaballs_frames():
+    animation = animate_metaballs(n_frames=3, shape=(24, 32), dt=0.1)
+    shape = (24, 32)
+    balls = Metaballs.random(8, width=31.0, height=23.0, seed=0)
+    fields = [field for _, field in balls.frames(3, dt=0.1, shape=shape)]
+    assert len(animation.contours) == 3
+    for contours, field in zip(animation.contours, fields, strict=True):
+        assert np.array_equal(contours.vertices, marching_squares(field, DEFAULT_ISO).vertices)
+    html = animation.to_jshtml()
+    assert html.count("data:image/png;base64") == 3
+    with pytest.raises(ValueError, match="201"):
+        animate_metaballs(n_frames=201)
