@@ -15,7 +15,7 @@ from .gluing import _glue_cycles, link_cell_edges
 from .interpolation import edge_fraction
 from .saddles import resolve_saddles
 
-__all__ = ["marching_squares"]
+__all__ = ["marching_squares", "traced_marching_squares", "STEPS"]
 
 _EDGES = case_table.edge_lookup()
 #: Edges between a cell's bottom and right sides.  Every ring has one: in the
@@ -24,6 +24,28 @@ _EDGES = case_table.edge_lookup()
 _RING_SEED = ((_EDGES["from_side"] == BOTTOM) & (_EDGES["to_side"] == RIGHT)) | (
     (_EDGES["from_side"] == RIGHT) & (_EDGES["to_side"] == BOTTOM)
 )
+
+
+#: The steps of the pipeline, in order; :func:`traced_marching_squares`
+#: reports the end of each.
+STEPS = (
+    "check input",  # as_image, as_iso, the saddle rule
+    "threshold",  # padded_inside: values > iso into a padded mask
+    "crossed cells",  # crossed_cells: cells whose corners disagree
+    "cases",  # cases_at: case numbers of the crossed cells
+    "saddles",  # resolve_saddles on cases 5 and 10
+    "case table",  # oriented edges of every crossed cell
+    "link edges",  # link_cell_edges: the successor of every edge
+    "glue rings",  # the cycles of the successor array
+    "interpolation",  # edge_fraction and the vertex coordinates
+    "border",  # pad=False: cut the rings open at the border
+    "clean up",  # merge coincident vertices, drop collapsed rings
+    "ring order",  # gather the vertices ring after ring, build Contours
+)
+
+
+def _no_step(name: str) -> None:
+    pass
 
 
 def marching_squares(image, iso, *, interpolate=True, pad=True, saddle="mean") -> Contours:
@@ -112,6 +134,29 @@ def marching_squares(image, iso, *, interpolate=True, pad=True, saddle="mean") -
            [1. , 0.5],
            [2. , 0.5]])
     """
+    return traced_marching_squares(
+        image, iso, interpolate=interpolate, pad=pad, saddle=saddle, on_step=_no_step
+    )
+
+
+def traced_marching_squares(
+    image, iso, *, interpolate=True, pad=True, saddle="mean", on_step=_no_step
+) -> Contours:
+    """:func:`marching_squares`, calling ``on_step(name)`` after each step.
+
+    The names are those of :data:`STEPS`, in that order; a step with nothing
+    to do still reports.  An image that the contour does not cross returns
+    early, after "crossed cells".  This is how the tutorial times the steps
+    (:func:`marching_squares.widgets.performance.step_times`) without a
+    second copy of the pipeline.
+
+    Examples
+    --------
+    >>> seen = []
+    >>> _ = traced_marching_squares([[0, 1], [1, 1]], 0.5, on_step=seen.append)
+    >>> seen[:3]
+    ['check input', 'threshold', 'crossed cells']
+    """
     values, invalid = as_image(image)
     iso = as_iso(iso)
     rule = as_option(saddle, SaddleRule, "saddle")
@@ -120,19 +165,23 @@ def marching_squares(image, iso, *, interpolate=True, pad=True, saddle="mean") -
         return Contours.empty(values.shape, iso, rule.value)
     values = np.ascontiguousarray(values)
     flat_values = values.reshape(-1)
+    on_step("check input")
 
     # Step 1: threshold into a mask padded with one ring of outside pixels.
     inside = padded_inside(values, iso, invalid)
     padded_width = width + 2
     real_inside = inside[1:-1, 1:-1].view(bool)
     lazy_cases = _LazyCases(real_inside)
+    on_step("threshold")
 
     # Step 2: the dual grid.  Only the crossed cells are needed, named by
     # the padded flat index of their upper-left corner D.
     cells = crossed_cells(inside)
+    on_step("crossed cells")
     if cells.size == 0:
         return Contours.empty(values.shape, iso, rule.value, cases=lazy_cases)
     kase = cases_at(inside, cells)
+    on_step("cases")
 
     # Saddles: decide cases 5 and 10 from the corner values.  Saddle cells
     # never touch the padding, so all four corners are real pixels.
@@ -149,6 +198,7 @@ def marching_squares(image, iso, *, interpolate=True, pad=True, saddle="mean") -
                 vals[invalid.reshape(-1)[flat]] = np.nan
             corner_values.append(vals)
         joined[saddle_at] = resolve_saddles(kase[saddle_at], *corner_values, iso, rule)
+    on_step("saddles")
 
     # Step 3: oriented edges from the case table.  Edge e is slot 0 of
     # crossed cell e, and edge K + s is slot 1 of saddle cell s.
@@ -157,10 +207,13 @@ def marching_squares(image, iso, *, interpolate=True, pad=True, saddle="mean") -
     edge_cell = np.concatenate([cells, cells[saddle_at]])
     from_side = _EDGES["from_side"].take(entry)
     to_side = _EDGES["to_side"].take(entry)
+    on_step("case table")
 
     # Step 3b and 5: link every edge to the next one and glue the rings.
     successor = link_cell_edges(edge_cell, cells, to_side, from_side, padded_width)
+    on_step("link edges")
     order, offsets = _glue_cycles(successor, np.flatnonzero(_RING_SEED.take(entry)))
+    on_step("glue rings")
 
     # Step 4: the vertex of each edge lies on the grid edge it starts from,
     # between that side's outside corner and its inside corner.
@@ -184,6 +237,7 @@ def marching_squares(image, iso, *, interpolate=True, pad=True, saddle="mean") -
     x += out_col
     y = t * step_row
     y += out_row
+    on_step("interpolation")
 
     # Border: with pad=False the rings are cut open where they follow padding.
     if pad:
@@ -191,15 +245,19 @@ def marching_squares(image, iso, *, interpolate=True, pad=True, saddle="mean") -
     else:
         index, offsets, closed = split_at_border(offsets, on_padding[order])
         order = order[index]
+    on_step("border")
 
     order, offsets, closed = _clean_rings(x, y, t, order, offsets, closed, width, height)
+    on_step("clean up")
     vertices = np.empty((order.size, 2))
     x.take(order, out=vertices[:, 0])
     y.take(order, out=vertices[:, 1])
-    return Contours._from_kernel(
+    result = Contours._from_kernel(
         vertices, offsets, closed, _LazyPixels(flat_in, flat_out, order), lazy_cases,
         iso, values.shape, rule.value,
     )
+    on_step("ring order")
+    return result
 
 
 class _LazyCases:

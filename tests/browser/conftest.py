@@ -362,12 +362,20 @@ class JupyterServer:
 
 
 def _copy_notebooks(destination: Path) -> None:
-    """Copy ``notebooks/`` (numbered notebooks and everything they may import)."""
+    """Copy ``notebooks/`` (numbered notebooks and everything they may import).
+
+    The notebooks are copied into a ``notebooks`` folder of `destination`
+    beside a copy of ``benchmarks/``, which notebook 11 imports and reads
+    through ``../benchmarks``, as in a checkout.
+    """
     ignore = shutil.ignore_patterns(".ipynb_checkpoints", "__pycache__", "*.pyc")
     if NOTEBOOK_DIR.is_dir():
         shutil.copytree(NOTEBOOK_DIR, destination, ignore=ignore)
     else:
         destination.mkdir(parents=True)
+    benchmarks = REPO_ROOT / "benchmarks"
+    if benchmarks.is_dir():
+        shutil.copytree(benchmarks, destination.parent / "benchmarks", ignore=ignore)
 
 
 # --------------------------------------------------------------------------
