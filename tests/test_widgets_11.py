@@ -25,8 +25,8 @@ from geometry import make_smooth_field  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
 from marching_squares import marching_squares  # noqa: E402
-from marching_squares.pipeline import traced_marching_squares  # noqa: E402
 from marching_squares.accuracy import circle_errors, sampled_circle  # noqa: E402
+from marching_squares.pipeline import traced_marching_squares  # noqa: E402
 from marching_squares.widgets.performance import (  # noqa: E402
     STEP_NAMES,
     AccuracyExplorer,
