@@ -80,8 +80,11 @@ class Experiment:
         self.result = self.compute(**self.values())
         self.draw(self.result)
         self.updates += 1
+        from IPython import get_ipython
         from IPython.display import display
 
+        if get_ipython() is None:  # a script or a test: nothing to show
+            return
         with self.output:
             self.output.clear_output(wait=True)
             display(self.figure)

@@ -1,0 +1,255 @@
+"""The experiment of notebook 02: the dual grid and the case of every cell.
+
+:func:`dual_grid_explorer` draws a small image with its values, the
+thresholded mask as dots at the pixel centres, the dual grid whose cells have
+those centres as corners, and the case number of every cell from
+:func:`marching_squares.dual_grid.cell_cases`.  An iso slider re-thresholds
+the image; a checkbox adds the contour that marching squares draws through
+the crossed cells.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import ipywidgets
+import numpy as np
+
+from .. import plotting
+from ..case_table import SADDLE_CASES
+from ..contours import Contours
+from ..dual_grid import cell_cases
+from ..pipeline import marching_squares
+from ..shapes import WORKED_EXAMPLE_ISO, worked_example
+from ..threshold import threshold
+from ._base import Experiment
+from .introduction import _count, contour_segments
+
+__all__ = [
+    "DualGridResult",
+    "DualGridExplorer",
+    "dual_grid_explorer",
+    "case_colors",
+    "write_pixel_values",
+]
+
+#: Colour of the case numbers 0 and 15, the cells the contour does not cross.
+UNCROSSED_COLOR = "0.55"
+
+
+@dataclass(frozen=True)
+class DualGridResult:
+    """What :class:`DualGridExplorer` computes for one iso value.
+
+    Attributes
+    ----------
+    iso : float
+    inside : ndarray of bool, shape (H, W)
+        ``image > iso``.
+    cases : ndarray of uint8, shape (H - 1, W - 1)
+        The case number of every cell.
+    contours : Contours
+        The rings at `iso`.
+    show_contour : bool
+        Whether the drawing shows the rings.
+    """
+
+    iso: float
+    inside: np.ndarray
+    cases: np.ndarray
+    contours: Contours
+    show_contour: bool = False
+
+    @property
+    def crossed(self) -> int:
+        """Number of cells the contour crosses (case neither 0 nor 15)."""
+        return int(np.count_nonzero((self.cases != 0) & (self.cases != 15)))
+
+    @property
+    def saddles(self) -> int:
+        """Number of saddle cells (case 5 or 10)."""
+        return int(np.count_nonzero(np.isin(self.cases, SADDLE_CASES)))
+
+
+def case_colors(cases) -> list[str]:
+    """Text colour of each case number: grey for 0 and 15, red for saddles.
+
+    Parameters
+    ----------
+    cases : array_like of int
+
+    Returns
+    -------
+    list of str
+        One Matplotlib colour per entry, in ``ravel`` order.
+
+    Examples
+    --------
+    >>> case_colors([[0, 5, 9]])
+    ['0.55', '#d62728', 'black']
+    """
+    colours = []
+    for case in np.ravel(cases):
+        case = int(case)
+        if case in (0, 15):
+            colours.append(UNCROSSED_COLOR)
+        elif case in SADDLE_CASES:
+            colours.append(plotting.HIGHLIGHT_COLOR)
+        else:
+            colours.append("black")
+    return colours
+
+
+def write_pixel_values(ax, image, *, fmt="{:.1f}", fontsize=7, color="0.3", zorder=5):
+    """Write every pixel's value in small type above-left of its centre.
+
+    Unlike ``plotting.plot_field(..., values=True)``, which writes on the
+    centre itself, this leaves the centre free for a mask dot.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    image : array_like, shape (H, W)
+    fmt : str, optional
+    fontsize : float, optional
+    color : color, optional
+    zorder : float, optional
+
+    Returns
+    -------
+    list of matplotlib.text.Text
+
+    Examples
+    --------
+    >>> import matplotlib.figure
+    >>> ax = matplotlib.figure.Figure().add_subplot()
+    >>> [t.get_text() for t in write_pixel_values(ax, [[1.0, 2.5]])]
+    ['1.0', '2.5']
+    """
+    texts = []
+    for (r, c), value in np.ndenumerate(np.asarray(image, dtype=float)):
+        texts.append(
+            ax.text(c - 0.12, r - 0.2, fmt.format(value), ha="right", va="bottom",
+                    fontsize=fontsize, color=color, zorder=zorder)
+        )
+    return texts
+
+
+class DualGridExplorer(Experiment):
+    """Re-threshold a small image and read off the case of every cell.
+
+    Parameters
+    ----------
+    image : ndarray, shape (H, W), optional
+        Default :func:`marching_squares.shapes.worked_example` (6 x 7,
+        values 1 to 3).  Keep it small: every value and case is written.
+    iso : float, optional
+        Starting iso value; default 1.5.
+
+    Attributes
+    ----------
+    controls : dict
+        ``"iso"`` (FloatSlider) and ``"show_contour"`` (Checkbox).
+    """
+
+    def __init__(self, image=None, iso=None):
+        import matplotlib.pyplot as plt
+
+        self.image = worked_example() if image is None else np.asarray(image, dtype=float)
+        if self.image.ndim != 2 or min(self.image.shape) < 2:
+            raise ValueError(
+                f"image must be 2-D with at least 2 x 2 pixels, got shape {self.image.shape}"
+            )
+        low, high = float(np.nanmin(self.image)), float(np.nanmax(self.image))
+        if high <= low:
+            high = low + 1.0
+        start = float(np.clip(WORKED_EXAMPLE_ISO if iso is None else float(iso), low, high))
+        controls = {
+            "iso": ipywidgets.FloatSlider(
+                value=start,
+                min=low,
+                max=high,
+                step=0.05,
+                description="iso",
+                readout_format=".2f",
+                continuous_update=False,
+            ),
+            "show_contour": ipywidgets.Checkbox(value=False, description="show the contour"),
+        }
+        height, width = self.image.shape
+        scale = min(8.0 / (width + 0.5), 3.6 / (height + 0.5))
+        figure, ax = plt.subplots(
+            figsize=(max(scale * (width + 0.5), 5.5), scale * (height + 0.5) + 0.4),
+            layout="constrained",
+        )
+        plotting.image_axes(ax, self.image.shape, margin=0.55)
+        # A pale field, so that the dots and the numbers on it stay readable.
+        plotting.plot_field(ax, self.image, cmap="YlOrBr", vmin=low, vmax=high + 2 * (high - low))
+        write_pixel_values(ax, self.image)
+        plotting.plot_dual_grid(ax, self.image.shape)
+        rows, cols = np.divmod(np.arange(height * width), width)
+        self.dots = ax.scatter(cols, rows, s=45, c="white", edgecolors="black",
+                               linewidths=1.0, zorder=4)
+        self.case_texts = plotting.plot_cell_cases(
+            ax, np.zeros((height - 1, width - 1), dtype=np.uint8), fontsize=10, fontweight="bold"
+        )
+        from matplotlib.collections import LineCollection
+
+        self.contour_lines = LineCollection([], colors=plotting.INSIDE_COLOR, linewidths=2.5,
+                                            zorder=3)
+        ax.add_collection(self.contour_lines, autolim=False)
+        self.caption = ax.set_title("", fontsize=9)
+        self.ax = ax
+        super().__init__(controls, figure)
+
+    def compute(self, iso, show_contour=False) -> DualGridResult:
+        """Threshold at `iso` and find the case of every cell."""
+        inside = threshold(self.image, iso)
+        return DualGridResult(
+            iso=float(iso),
+            inside=inside,
+            cases=cell_cases(inside),
+            contours=marching_squares(self.image, iso),
+            show_contour=bool(show_contour),
+        )
+
+    def draw(self, result: DualGridResult) -> None:
+        """Recolour the dots, rewrite the case numbers, redraw the contour."""
+        fill = np.where(result.inside.ravel(), 0.0, 1.0)
+        self.dots.set_facecolors(np.column_stack([fill, fill, fill, np.ones_like(fill)]))
+        for text, case, colour in zip(
+            self.case_texts, result.cases.ravel(), case_colors(result.cases), strict=True
+        ):
+            text.set_text(str(int(case)))
+            text.set_color(colour)
+        self.contour_lines.set_segments(contour_segments(result.contours))
+        self.contour_lines.set_visible(result.show_contour)
+        self.caption.set_text(
+            f"iso = {result.iso:.2f}:  {int(result.inside.sum())} inside pixels (black),\n"
+            f"{_count(result.crossed, 'cell')} crossed by the contour, "
+            f"{_count(result.saddles, 'saddle')} (red)"
+        )
+
+
+def dual_grid_explorer(image=None, iso=None) -> DualGridExplorer:
+    """Return the dual-grid experiment of notebook 02.
+
+    Parameters
+    ----------
+    image : array_like, shape (H, W), optional
+        Default the worked example of the blog post's figures.
+    iso : float, optional
+        Starting iso value; default 1.5.
+
+    Returns
+    -------
+    DualGridExplorer
+        Display it (leave it last in a cell) to get the controls and figure.
+
+    Examples
+    --------
+    >>> experiment = dual_grid_explorer()      # doctest: +SKIP
+    >>> experiment.result.cases.shape          # doctest: +SKIP
+    (5, 6)
+    """
+    return DualGridExplorer(image, iso)

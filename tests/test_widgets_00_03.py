@@ -1,0 +1,403 @@
+"""The experiments of notebooks 00 to 03: compute is right, draw follows it.
+
+Each experiment is built without a front end (ipywidgets works headless),
+its controls are set like a reader would, and then
+
+* the result of ``compute`` is checked against independent oracles (plain
+  NumPy comparisons, the cell-by-cell case numbers and shoelace areas of
+  ``tests/geometry.py``, geometry of one cell worked out here) and against
+  the library function the notebook teaches,
+* the figure's artists are checked to show that result, and
+* ``updates`` counts one update per change.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from geometry import shoelace, slow_cases, winding_numbers  # noqa: E402
+from matplotlib.colors import to_rgba  # noqa: E402
+
+pytest.importorskip("ipywidgets")
+
+from marching_squares import marching_squares  # noqa: E402
+from marching_squares.case_table import case_edges  # noqa: E402
+from marching_squares.shapes import bunny, worked_example  # noqa: E402
+from marching_squares.widgets import Experiment  # noqa: E402
+from marching_squares.widgets.case_table import (  # noqa: E402
+    CaseExplorer,
+    case_explorer,
+    case_number,
+    cell_axes,
+    draw_side_edges,
+    plot_case_table,
+    side_midpoints,
+)
+from marching_squares.widgets.dual_grid import (  # noqa: E402
+    case_colors,
+    dual_grid_explorer,
+    write_pixel_values,
+)
+from marching_squares.widgets.introduction import (  # noqa: E402
+    bunny_explorer,
+    contour_path,
+    contour_segments,
+    ring_summary,
+)
+from marching_squares.widgets.threshold import threshold_explorer  # noqa: E402
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    yield
+    plt.close("all")
+
+
+def annulus(size=21, outer=8.0, inner=4.0):
+    """An image that is 1 on a ring around the centre and 0 elsewhere."""
+    yy, xx = np.mgrid[:size, :size]
+    centre = (size - 1) / 2
+    distance = np.hypot(xx - centre, yy - centre)
+    return ((distance <= outer) & (distance >= inner)).astype(float)
+
+
+def facecolors_rgb(collection):
+    return np.asarray(collection.get_facecolors())[:, :3]
+
+
+# -- 00 introduction -----------------------------------------------------------
+
+
+def test_bunny_explorer_starts_with_one_ring_matching_the_library():
+    experiment = bunny_explorer()
+    assert isinstance(experiment, Experiment)
+    assert experiment.updates == 1
+    result = experiment.result
+    assert result.iso == 0.5 and result.rings == 1
+    expected = marching_squares(bunny(), 0.5)
+    np.testing.assert_array_equal(result.contours.vertices, expected.vertices)
+    np.testing.assert_array_equal(result.inside, bunny() > 0.5)
+    # One outer ring whose shoelace area is the reported area.
+    (ring,) = expected.rings()
+    assert result.outer == 1 and result.holes == 0
+    assert result.area == pytest.approx(shoelace(ring))
+    assert "1 ring " in experiment.caption.get_text()
+
+
+def test_bunny_explorer_slider_redraws_polygons_and_caption():
+    experiment = bunny_explorer()
+    before_path = experiment.fill.get_path().vertices.copy()
+    before_caption = experiment.caption.get_text()
+    experiment.controls["iso"].value = 0.9
+    assert experiment.updates == 2
+    result = experiment.result
+    contours = marching_squares(bunny(), 0.9)
+    areas = [shoelace(ring) for ring in contours.rings()]
+    assert result.rings == len(contours) > 1  # the bunny falls apart at 0.9
+    assert result.outer == sum(a > 0 for a in areas)
+    assert result.holes == sum(a < 0 for a in areas)
+    after_path = experiment.fill.get_path().vertices
+    assert after_path.shape != before_path.shape or not np.array_equal(after_path, before_path)
+    assert len(experiment.iso_lines.get_segments()) == result.rings
+    assert len(experiment.outline.get_segments()) == result.rings
+    assert experiment.caption.get_text() != before_caption
+    assert f"{result.rings} rings" in experiment.caption.get_text()
+
+
+def test_bunny_explorer_mask_checkbox_shows_the_mask():
+    experiment = bunny_explorer()
+    assert not experiment.mask_image.get_visible()
+    experiment.controls["show_mask"].value = True
+    assert experiment.updates == 2
+    assert experiment.mask_image.get_visible()
+    np.testing.assert_array_equal(experiment.mask_image.get_array(), bunny() > 0.5)
+
+
+def test_bunny_explorer_above_the_maximum_has_no_ring():
+    experiment = bunny_explorer()
+    experiment.controls["iso"].value = experiment.controls["iso"].max
+    assert experiment.result.rings == 0
+    assert len(experiment.fill.get_path().vertices) == 0
+    assert "0 rings" in experiment.caption.get_text()
+
+
+def test_ring_summary_counts_holes_of_an_annulus():
+    contours = marching_squares(annulus(), 0.5)
+    outer, holes, area = ring_summary(contours)
+    areas = [shoelace(ring) for ring in contours.rings()]
+    assert (outer, holes) == (1, 1)
+    assert area == pytest.approx(sum(areas))
+    # Close to the true annulus area pi (8^2 - 4^2).
+    assert area == pytest.approx(np.pi * (64 - 16), rel=0.1)
+
+
+def test_contour_path_leaves_the_hole_empty():
+    contours = marching_squares(annulus(), 0.5)
+    path = contour_path(contours)
+    centre = 10.0
+    points = np.array([[centre, centre], [centre + 6.0, centre], [0.5, 0.5]])
+    # The path's pieces, under the non-zero rule Matplotlib fills with: the
+    # ring 6 from the centre is inside; the hole centre and a corner are not.
+    pieces = [polygon[:-1] for polygon in path.to_polygons(closed_only=False)]
+    assert len(pieces) == 2
+    np.testing.assert_array_equal(winding_numbers(pieces, points) != 0, [False, True, False])
+    # And as rendered: fill the path in red and look at the pixels.
+    from matplotlib.patches import PathPatch
+
+    fig, ax = plt.subplots(figsize=(2, 2), dpi=50)
+    ax.set_xlim(-0.5, 20.5)
+    ax.set_ylim(20.5, -0.5)
+    ax.set_axis_off()
+    ax.add_patch(PathPatch(path, facecolor="red", edgecolor="none"))
+    fig.canvas.draw()
+    pixels = np.asarray(fig.canvas.buffer_rgba())
+    height = pixels.shape[0]
+    for (x, y), filled in zip(points, [False, True, False], strict=True):
+        px, py = ax.transData.transform((x, y))
+        rgba = pixels[int(round(height - py)), int(round(px))]
+        assert (tuple(rgba[:3]) == (255, 0, 0)) == filled, (x, y, rgba)
+
+
+def test_contour_segments_close_every_ring():
+    contours = marching_squares(annulus(), 0.5)
+    segments = contour_segments(contours)
+    assert len(segments) == len(contours)
+    for line, ring in zip(segments, contours.rings(), strict=True):
+        assert len(line) == len(ring) + 1
+        np.testing.assert_array_equal(line[0], line[-1])
+
+
+def test_contour_path_of_nothing_is_empty():
+    contours = marching_squares(np.zeros((4, 4)), 0.5)
+    assert len(contour_path(contours).vertices) == 0
+    assert contour_segments(contours) == []
+
+
+# -- 01 threshold ----------------------------------------------------------------
+
+
+def test_threshold_explorer_mask_and_inversion():
+    experiment = threshold_explorer()
+    image = experiment.image
+    assert experiment.updates == 1
+    result = experiment.result
+    expected = (image > 0.5).astype(np.uint8)
+    np.testing.assert_array_equal(result.mask, expected)
+    assert result.ones == int(expected.sum()) and not result.invert
+    experiment.controls["invert"].value = True
+    assert experiment.updates == 2
+    np.testing.assert_array_equal(experiment.result.mask, 1 - expected)
+    assert experiment.result.ones == image.size - int(expected.sum())
+    assert "\u2264" in experiment.mask_title.get_text()
+
+
+def test_threshold_explorer_draws_black_dots_where_the_mask_is_one():
+    experiment = threshold_explorer()
+    experiment.controls["iso"].value = 0.3
+    mask = experiment.result.mask
+    np.testing.assert_array_equal(mask, (experiment.image > 0.3).astype(np.uint8))
+    colours = facecolors_rgb(experiment.dots)
+    np.testing.assert_array_equal(colours[mask.ravel() == 1], 0.0)
+    np.testing.assert_array_equal(colours[mask.ravel() == 0], 1.0)
+    np.testing.assert_array_equal(experiment.mask_image.get_array(), mask)
+    assert f"{int(mask.sum())} of {mask.size}" in experiment.caption.get_text()
+
+
+def test_threshold_explorer_strict_comparison_and_nan():
+    image = np.array([[0.0, 1.0, np.nan], [2.0, 1.0, 3.0]])
+    experiment = threshold_explorer(image, iso=1.0)
+    # At iso (1.0) and NaN are outside: 0 in the inside mask ...
+    np.testing.assert_array_equal(experiment.result.mask, [[0, 0, 0], [1, 0, 1]])
+    experiment.controls["invert"].value = True
+    # ... and 1 in the blog's mask.
+    np.testing.assert_array_equal(experiment.result.mask, [[1, 1, 1], [0, 1, 0]])
+
+
+def test_threshold_explorer_on_uint8_does_not_wrap():
+    image = np.array([[0, 10, 250], [255, 20, 128]], dtype=np.uint8)
+    experiment = threshold_explorer(image, iso=127.5)
+    np.testing.assert_array_equal(experiment.result.mask, [[0, 0, 1], [1, 0, 1]])
+
+
+# -- 02 dual grid ------------------------------------------------------------------
+
+
+def test_dual_grid_explorer_cases_of_the_worked_example():
+    experiment = dual_grid_explorer()
+    result = experiment.result
+    image = worked_example()
+    np.testing.assert_array_equal(result.cases, slow_cases(image, 1.5))
+    assert int(result.inside.sum()) == 13
+    crossed = sum(1 for case in slow_cases(image, 1.5).ravel() if case not in (0, 15))
+    assert result.crossed == crossed
+    assert result.saddles == 0
+    texts = [t.get_text() for t in experiment.case_texts]
+    assert texts == [str(int(k)) for k in slow_cases(image, 1.5).ravel()]
+
+
+def test_dual_grid_explorer_slider_updates_texts_dots_and_contour():
+    experiment = dual_grid_explorer()
+    before = [t.get_text() for t in experiment.case_texts]
+    experiment.controls["iso"].value = 2.2
+    assert experiment.updates == 2
+    image = worked_example()
+    expected = slow_cases(image, 2.2)
+    np.testing.assert_array_equal(experiment.result.cases, expected)
+    after = [t.get_text() for t in experiment.case_texts]
+    assert after == [str(int(k)) for k in expected.ravel()] and after != before
+    colours = facecolors_rgb(experiment.dots)
+    inside = (image > 2.2).ravel()
+    np.testing.assert_array_equal(colours[inside], 0.0)
+    np.testing.assert_array_equal(colours[~inside], 1.0)
+    assert not experiment.contour_lines.get_visible()
+    experiment.controls["show_contour"].value = True
+    assert experiment.contour_lines.get_visible()
+    assert len(experiment.contour_lines.get_segments()) == len(marching_squares(image, 2.2))
+
+
+def test_dual_grid_explorer_marks_saddles_in_red():
+    checker = np.zeros((4, 4))
+    checker[1, 1] = checker[2, 2] = 1.0
+    experiment = dual_grid_explorer(checker, iso=0.5)
+    assert experiment.result.cases[1, 1] == 5
+    assert experiment.result.saddles == 1
+    text = experiment.case_texts[1 * 3 + 1]
+    assert text.get_text() == "5"
+    assert to_rgba(text.get_color()) == to_rgba("#d62728")
+    assert "1 saddle (red)" in experiment.caption.get_text()
+
+
+def test_case_colors():
+    assert case_colors([0, 15, 10, 3]) == ["0.55", "0.55", "#d62728", "black"]
+
+
+def test_write_pixel_values_writes_every_value_off_its_centre():
+    fig, ax = plt.subplots()
+    image = worked_example()
+    texts = write_pixel_values(ax, image)
+    assert [t.get_text() for t in texts] == [f"{v:.1f}" for v in image.ravel()]
+    for (r, c), text in zip(np.ndindex(image.shape), texts, strict=True):
+        x, y = text.get_position()
+        assert (x, y) != (c, r) and abs(x - c) < 0.5 and abs(y - r) < 0.5
+
+
+def test_dual_grid_explorer_rejects_a_row():
+    with pytest.raises(ValueError, match=r"\(1, 5\)"):
+        dual_grid_explorer(np.zeros((1, 5)))
+
+
+# -- 03 case table -------------------------------------------------------------------
+
+#: Corner positions of a unit cell in the (x, y) frame, D at the origin.
+CORNER_XY = {"A": (0.0, 1.0), "B": (1.0, 1.0), "C": (1.0, 0.0), "D": (0.0, 0.0)}
+#: The two corners each side joins: bottom A-B, right B-C, top C-D, left D-A.
+SIDE_CORNERS = (("A", "B"), ("B", "C"), ("C", "D"), ("D", "A"))
+
+
+def left_of(p0, p1, point) -> float:
+    """Cross product: > 0 when `point` is left of p0 -> p1 in the (x, y) frame."""
+    (x0, y0), (x1, y1), (x, y) = p0, p1, point
+    return (x1 - x0) * (y - y0) - (y1 - y0) * (x - x0)
+
+
+@pytest.mark.parametrize("pressed", list(itertools.product([False, True], repeat=4)))
+def test_case_explorer_every_corner_setting(pressed):
+    experiment = case_explorer(inside="")
+    for name, value in zip("ABCD", pressed, strict=True):
+        experiment.controls[name].value = value
+    inside = dict(zip("ABCD", pressed, strict=True))
+    weights = {"A": 1, "B": 2, "C": 4, "D": 8}
+    expected_case = sum(weights[n] for n in "ABCD" if not inside[n])
+    result = experiment.result
+    assert result.case == expected_case == case_number(inside)
+    assert result.edges == case_edges(expected_case, joined=False)
+    # Independent geometry: each crossed side is used once, and every edge
+    # has the inside corner of both sides it touches on its left.
+    crossed = [s for s, (a, b) in enumerate(SIDE_CORNERS) if inside[a] != inside[b]]
+    used = sorted(side for edge in result.edges for side in edge)
+    assert used == crossed
+    mids = side_midpoints()
+    for start, end in result.edges:
+        for side in (start, end):
+            for corner in SIDE_CORNERS[side]:
+                sign = left_of(mids[start], mids[end], CORNER_XY[corner])
+                assert (sign > 0) == inside[corner]
+    assert experiment.texts[0].get_text().startswith(f"case {expected_case} ")
+
+
+def test_case_explorer_counts_updates_and_replaces_the_glyph():
+    experiment = case_explorer()
+    assert experiment.result.case == 14 and experiment.updates == 1
+    old_edges = experiment.glyph["edges"]
+    experiment.controls["B"].value = True
+    assert experiment.updates == 2 and experiment.result.case == 12
+    assert all(edge.axes is None for edge in old_edges)  # removed from the axes
+    (edge,) = experiment.glyph["edges"]
+    assert edge in experiment.ax_cell.patches
+    np.testing.assert_allclose(edge._posA_posB, [(0.0, 0.5), (1.0, 0.5)])  # left -> right
+
+
+def test_case_explorer_joined_changes_a_saddle_and_the_text():
+    experiment = case_explorer("BD")
+    assert experiment.result.case == 5 and experiment.result.saddle
+    separate = experiment.result.edges
+    text_before = experiment.texts[3].get_text()
+    experiment.controls["joined"].value = True
+    joined = experiment.result.edges
+    assert separate != joined
+    # Joined: the cell centre is inside, on the left of both edges; separate: outside.
+    mids = side_midpoints()
+    assert all(left_of(mids[a], mids[b], (0.5, 0.5)) > 0 for a, b in joined)
+    assert all(left_of(mids[a], mids[b], (0.5, 0.5)) < 0 for a, b in separate)
+    assert experiment.texts[3].get_text() != text_before
+
+
+def test_case_explorer_joined_text_changes_without_a_saddle():
+    experiment = case_explorer("A")
+    edges = experiment.result.edges
+    before = experiment.texts[3].get_text()
+    experiment.controls["joined"].value = True
+    assert experiment.result.edges == edges
+    assert experiment.texts[3].get_text() != before
+
+
+def test_case_explorer_rejects_unknown_corners():
+    with pytest.raises(ValueError, match="'AX'"):
+        CaseExplorer("AX")
+
+
+@pytest.mark.parametrize("columns", [4, 8])
+def test_plot_case_table_draws_all_sixteen_cases(columns):
+    fig, ax = plt.subplots()
+    glyphs = plot_case_table(ax, columns=columns)
+    assert len(glyphs) == 16
+    counts = [len(g["edges"]) for g in glyphs]
+    assert counts == [0 if k in (0, 15) else 2 if k in (5, 10) else 1 for k in range(16)]
+    # Case k sits in row k // columns, column k % columns, left to right.
+    origins = [g["cell"].get_xy() for g in glyphs]
+    xs = [x for x, _ in origins]
+    assert xs[:columns] == sorted(xs[:columns]) and len(set(xs)) == columns
+    assert len({y for _, y in origins}) == 16 // columns
+    with pytest.raises(ValueError, match="3"):
+        plot_case_table(ax, columns=3)
+
+
+def test_cell_axes_frames_one_cell_with_y_down():
+    fig, ax = plt.subplots()
+    cell_axes(ax, origin=(2.0, 1.0), size=2.0, margin=0.5, title="t")
+    assert ax.get_xlim() == (1.0, 5.0)
+    assert ax.get_ylim() == (4.0, 0.0)
+    assert ax.get_title() == "t"
+
+
+def test_draw_side_edges_runs_between_midpoints():
+    fig, ax = plt.subplots()
+    (arrow,) = draw_side_edges(ax, [(1, 2)], origin=(2.0, 3.0), size=2.0)
+    np.testing.assert_allclose(arrow._posA_posB, [(4.0, 4.0), (3.0, 3.0)])
