@@ -9,6 +9,7 @@ dependencies:
   - numpy>=1.26
   - scipy>=1.11
   - matplotlib>=3.8
+  - pillow>=9
   - jupyterlab>=4.0
   - ipywidgets>=8.1
   - ipykernel>=6.25
@@ -17,7 +18,7 @@ dependencies:
   - hypothesis>=6.90
   - scikit-image>=0.22
   - contourpy>=1.2
-  - shapely>=2.0
+  - shapely>=2.1
   - nbformat>=5.9
   - imageio-ffmpeg>=0.4.9
   - playwright>=1.40

@@ -14,6 +14,13 @@ the method:
 :mod:`.saddles`           the ambiguous cases 5 and 10
 :mod:`.pipeline`          :func:`marching_squares`, composing the steps
 :mod:`.contours`          the :class:`Contours` result
+:mod:`.hierarchy`         which ring encloses which (parents, depth, shapes)
+:mod:`.bands`             filled bands ``lo < value <= hi``
+:mod:`.export`            shapely, GeoJSON, SVG and matplotlib output
+:mod:`.metaballs`         the particle system of the metaballs animation
+:mod:`.plotting`          the drawing functions of notebooks and figures
+:mod:`.figures`           the blog's figures (``python -m marching_squares.figures``)
+:mod:`.trace`             ``marching-squares trace``: image file to SVG/GeoJSON
 ========================  =================================================
 
 Examples
@@ -27,11 +34,13 @@ Examples
 """
 
 from ._options import SaddleRule
+from .bands import Band, bands
 from .case_table import CASE_EDGES, case_edges
 from .contours import Contours
 from .dual_grid import cell_cases
 from .gluing import glue_rings
 from .interpolation import interpolate_vertices
+from .metaballs import Metaballs, metaball_field
 from .pipeline import marching_squares
 from .threshold import threshold
 
@@ -39,7 +48,9 @@ __version__ = "0.1.0"
 
 __all__ = [
     "marching_squares",
+    "bands",
     "Contours",
+    "Band",
     "SaddleRule",
     "threshold",
     "cell_cases",
@@ -47,5 +58,7 @@ __all__ = [
     "case_edges",
     "interpolate_vertices",
     "glue_rings",
+    "Metaballs",
+    "metaball_field",
     "__version__",
 ]

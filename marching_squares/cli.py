@@ -1,7 +1,8 @@
 """The ``marching-squares`` command.
 
 Subcommands forward their arguments untouched to the module that owns them
-(``figures`` to :mod:`marching_squares.figures`), so each keeps its own
+(``figures`` to :mod:`marching_squares.figures`, ``trace`` to
+:mod:`marching_squares.trace`), so each keeps its own
 options and ``--help``.
 """
 
@@ -17,6 +18,7 @@ __all__ = ["main", "build_parser", "SUBCOMMANDS"]
 #: Subcommand -> (module, one-line help).
 SUBCOMMANDS = {
     "figures": ("figures", "regenerate every figure of the blog post"),
+    "trace": ("trace", "trace the shapes of an image into SVG or GeoJSON"),
 }
 
 

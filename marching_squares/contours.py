@@ -59,6 +59,12 @@ class Contours:
     and holes negative (counter-clockwise and clockwise with the y axis
     pointing up; drawn with row 0 at the top, as images usually are, they
     appear the other way round).
+
+    How the rings nest (``parents``, ``depth``, ``holes_of``, ``shapes``;
+    see :mod:`marching_squares.hierarchy`) is computed on first use and
+    cached; the exports (``to_shapely``, ``to_geojson``, ``to_svg``,
+    ``to_path``, ``plot``) live in :mod:`marching_squares.export`.  All need
+    closed rings (``pad=True``), except ``plot(filled=False)``.
     """
 
     __slots__ = (
@@ -186,6 +192,96 @@ class Contours:
         following[self._offsets[1:] - 1] = self._offsets[:-1]
         cross = x * y[following] - x[following] * y
         return 0.5 * np.add.reduceat(cross, self._offsets[:-1])
+
+    # -- hierarchy (see marching_squares.hierarchy) ------------------------
+    def _hierarchy(self):
+        if "hierarchy" not in self._cache:
+            from .hierarchy import ring_hierarchy
+
+            parents, depth = ring_hierarchy(self)
+            parents.flags.writeable = False
+            depth.flags.writeable = False
+            self._cache["hierarchy"] = (parents, depth)
+        return self._cache["hierarchy"]
+
+    @property
+    def parents(self) -> np.ndarray:
+        """Index of the nearest enclosing ring of each ring, -1 for none (R,).
+
+        Computed once, in O(N log N), by one sort of scan-line crossings
+        (:mod:`marching_squares.hierarchy`).  Needs closed rings: raises
+        ValueError for a result with open chains (``pad=False``).
+        """
+        return self._hierarchy()[0]
+
+    @property
+    def depth(self) -> np.ndarray:
+        """Number of rings enclosing each ring (R,): even for outer
+        boundaries (positive area), odd for holes (negative area)."""
+        return self._hierarchy()[1]
+
+    def holes_of(self, ring) -> np.ndarray:
+        """The holes of outer ring `ring` (its children), as ring indices.
+
+        Raises ValueError if `ring` is itself a hole, IndexError if it is out
+        of range.
+        """
+        from .hierarchy import holes_of
+
+        return holes_of(self.parents, self.depth, ring)
+
+    def shapes(self) -> list[tuple[int, np.ndarray]]:
+        """Every outer ring with its holes: a list of ``(outer, holes)``.
+
+        `outer` is a ring index and `holes` an int array of ring indices; the
+        shapes come in the order of their outer rings.
+        """
+        from .hierarchy import shapes
+
+        return shapes(self.parents, self.depth)
+
+    # -- export (see marching_squares.export) -----------------------------
+    def to_shapely(self):
+        """The inside region as a valid shapely Polygon or MultiPolygon.
+
+        Its area is ``signed_areas().sum()``.  Needs shapely >= 2.1 (the
+        ``geo`` extra); see :func:`marching_squares.export.to_shapely`.
+        """
+        from .export import to_shapely
+
+        return to_shapely(self)
+
+    def to_geojson(self, transform=None) -> dict:
+        """The inside region as an RFC 7946 GeoJSON MultiPolygon dict.
+
+        `transform` is an optional affine map (a, b, c, d, e, f) from pixel
+        to world coordinates; see :func:`marching_squares.export.to_geojson`.
+        """
+        from .export import to_geojson
+
+        return to_geojson(self, transform)
+
+    def to_svg(self, **options) -> str:
+        """An SVG document of the shapes, sized to the image.
+
+        Options (fill, stroke, fill_rule, ...) as for
+        :func:`marching_squares.export.to_svg`.
+        """
+        from .export import to_svg
+
+        return to_svg(self, **options)
+
+    def to_path(self):
+        """All rings as one matplotlib Path, for filled drawing."""
+        from .export import to_path
+
+        return to_path(self)
+
+    def plot(self, ax=None, *, filled=True, **kwargs):
+        """Draw on a matplotlib Axes; see :func:`marching_squares.export.plot`."""
+        from .export import plot
+
+        return plot(self, ax, filled=filled, **kwargs)
 
     # -- container protocol ---------------------------------------------
     def __len__(self) -> int:

@@ -1,0 +1,682 @@
+"""Export the rings as shapes: shapely, GeoJSON, SVG and matplotlib.
+
+Every exporter groups the rings into *shapes* with
+:func:`marching_squares.hierarchy.ring_hierarchy`: each outer boundary
+(positive area, even depth) with its holes (its children).  All of them need
+closed rings (``pad=True``, the default).
+
+Validity
+--------
+Marching squares rings never cross, but where the inside region is only one
+point or zero width wide they *touch*: at a pixel exactly at iso, next to a
+missing pixel, or where a saddle is resolved through a corner that is at
+iso.  The touching points are always pixel centres that are vertices of both
+rings (or twice of one ring), and a shared stretch of two rings is a grid
+edge or a cell diagonal between two such vertices.  OGC validity, which
+shapely checks, forbids a ring that touches itself, two shells sharing an
+edge, and so on.
+
+:func:`to_shapely` therefore splits the shapes in two, vectorized:
+
+* a shape none of whose vertices is repeated anywhere (the usual case: every
+  shape of generic data) cannot touch anything; it becomes a
+  ``shapely.Polygon`` as it is, built for all such shapes at once with
+  ``shapely.linearrings`` / ``shapely.polygons`` and index arrays;
+* the other shapes are built the same way; those that shapely finds
+  invalid are repaired as "the outer ring minus the union of the holes",
+  each ring made valid alone with ``shapely.make_valid(...,
+  method="structure")`` (a ring that touches itself becomes the region it
+  winds around once); then all of them are merged with one
+  ``shapely.coverage_union_all``, which fuses shapes that share an edge
+  (they never overlap, so no general overlay is needed).
+
+The result is valid and its area equals the sum of the signed ring areas,
+because the repaired parts only lose sets of zero area.
+
+shapely (2.1 or later) is an optional dependency, needed by
+:func:`to_shapely` and, when some shape needs the repair, by
+:func:`to_geojson`; install it with ``pip install "marching-squares[geo]"``.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+from .hierarchy import shape_index
+
+__all__ = ["to_shapely", "to_geojson", "to_svg", "to_path", "plot", "parse_transform"]
+
+_SHAPELY_HINT = (
+    'pip install "marching-squares[geo]" (or: pip install "shapely>=2.1")'
+)
+
+
+def _import_shapely():
+    """Import shapely 2.1+, or raise an ImportError that says what to install."""
+    try:
+        import shapely
+    except ImportError as exc:
+        raise ImportError(
+            f"this needs shapely >= 2.1, an optional dependency of marching-squares: "
+            f"{_SHAPELY_HINT}"
+        ) from exc
+    major, minor = (int(part) for part in shapely.__version__.split(".")[:2])
+    if (major, minor) < (2, 1):
+        raise ImportError(
+            f"this needs shapely >= 2.1 (for make_valid(method='structure')), found "
+            f"shapely {shapely.__version__}: {_SHAPELY_HINT}"
+        )
+    return shapely
+
+
+def _hierarchy(contours):
+    """(parents, depth), computed once per Contours and cached there."""
+    return contours.parents, contours.depth
+
+
+def _check_closed(contours, what: str) -> None:
+    closed = np.asarray(contours.closed)
+    if not closed.all():
+        raise ValueError(
+            f"{what} needs closed rings, but {int((~closed).sum())} of the {len(closed)} "
+            "rings are open chains cut at the image border; call "
+            "marching_squares(..., pad=True) (the default)"
+        )
+
+
+def _shape_layout(contours):
+    """Rings grouped by shape, each shape's outer ring first.
+
+    Returns
+    -------
+    ring_order : ndarray of int64, shape (R,)
+        Ring indices, shape after shape.
+    ring_shape : ndarray of int64, shape (R,)
+        The shape of each ring of `ring_order`.
+    vertex_order : ndarray of int64, shape (N,)
+        Vertex indices in the order of `ring_order`.
+    n_shapes : int
+    """
+    parents, depth = _hierarchy(contours)
+    outers, shape = shape_index(parents, depth)
+    count = len(parents)
+    is_hole = depth % 2 == 1
+    ring_order = np.lexsort((np.arange(count), is_hole, shape))
+    offsets = np.asarray(contours.offsets)
+    lengths = np.diff(offsets)[ring_order]
+    new_starts = np.concatenate([[0], np.cumsum(lengths)[:-1]]) if count else np.zeros(0, int)
+    shift = np.repeat(offsets[:-1][ring_order] - new_starts, lengths)
+    vertex_order = np.arange(int(lengths.sum())) + shift
+    return ring_order, shape[ring_order], vertex_order, outers.size
+
+
+def _dirty_shapes(contours, ring_shape_of_ring, n_shapes) -> np.ndarray:
+    """Shapes with a vertex whose position is repeated anywhere.
+
+    Only such shapes can touch themselves or another shape (module
+    docstring).  Repeated positions are pixel centres, or for a band without
+    interpolation the midpoints of grid edges: so only vertices on the
+    half-integer lattice are compared, as integer keys.
+    """
+    vertices = np.asarray(contours.vertices)
+    x2, y2 = 2.0 * vertices[:, 0], 2.0 * vertices[:, 1]
+    lattice = np.flatnonzero((x2 == np.floor(x2)) & (y2 == np.floor(y2)))
+    dirty = np.zeros(n_shapes, dtype=bool)
+    if lattice.size < 2:
+        return dirty
+    width = 2 * contours.shape[1] + 1
+    keys = y2[lattice].astype(np.int64) * width + x2[lattice].astype(np.int64)
+    order = np.argsort(keys, kind="stable")
+    sorted_keys = keys[order]
+    same = sorted_keys[1:] == sorted_keys[:-1]
+    repeated = np.zeros(lattice.size, dtype=bool)
+    repeated[1:] |= same
+    repeated[:-1] |= same
+    ring = np.repeat(np.arange(len(contours)), np.diff(contours.offsets))
+    bad_rings = ring[lattice[order[repeated]]]
+    dirty[ring_shape_of_ring[bad_rings]] = True
+    return dirty
+
+
+def _polygons(contours):
+    """One shapely Polygon per shape (unrepaired), the dirty mask, the rings.
+
+    Returns the polygons, the dirty mask, the shapely rings in shape order
+    and the shape of each of those rings (each shape's outer ring first).
+    """
+    shapely = _import_shapely()
+    ring_order, ring_shape, vertex_order, n_shapes = _shape_layout(contours)
+    vertices = np.asarray(contours.vertices)[vertex_order]
+    lengths = np.diff(np.asarray(contours.offsets))[ring_order]
+    rings = shapely.linearrings(vertices, indices=np.repeat(np.arange(lengths.size), lengths))
+    polygons = shapely.polygons(rings, indices=ring_shape)
+    shape_of_ring = np.empty(len(contours), dtype=np.int64)
+    shape_of_ring[ring_order] = ring_shape
+    return polygons, _dirty_shapes(contours, shape_of_ring, n_shapes), rings, ring_shape
+
+
+def _repair(shapely, polygons, bad, rings, ring_shape):
+    """Valid versions of the invalid polygons ``polygons[bad]``.
+
+    A shape is its outer ring minus its holes.  Each ring alone is made valid
+    (``make_valid(method="structure")``: a ring that touches itself becomes
+    the region it winds around once), the holes of a shape are merged with a
+    coverage union (they never overlap, at most share edges), and they are
+    cut out of the outer ring with one difference per shape.  That is what
+    ``make_valid(polygon, method="structure")`` computes, but without a
+    general overlay to merge the holes, which matters for a shape with
+    thousands of holes (4x faster on quantized data).  The coverage unions
+    are one call per invalid shape, the only Python loop, over the few
+    shapes that touch themselves.  Should anything come out invalid, that
+    shape is repaired by ``make_valid`` itself.
+    """
+    keep = {"method": "structure", "keep_collapsed": False}
+    first = np.ones(ring_shape.size, dtype=bool)
+    first[1:] = ring_shape[1:] != ring_shape[:-1]
+    position = np.full(polygons.size, -1, dtype=np.int64)  # among the bad shapes
+    position[bad] = np.arange(bad.size)
+    in_bad = position[ring_shape] >= 0
+    repaired = shapely.make_valid(shapely.polygons(rings[first & in_bad]), **keep)
+    hole_rings = np.flatnonzero(~first & in_bad)
+    if hole_rings.size:
+        holes = shapely.make_valid(shapely.polygons(rings[hole_rings]), **keep)
+        parts, owner = shapely.get_parts(holes, return_index=True)
+        polygonal = shapely.get_type_id(parts) == shapely.GeometryType.POLYGON
+        parts, owner = parts[polygonal], owner[polygonal]
+        hole_shape = position[ring_shape[hole_rings[owner]]]
+        by_shape = np.argsort(hole_shape, kind="stable")
+        with_holes, starts = np.unique(hole_shape[by_shape], return_index=True)
+        # One coverage union per invalid shape (there are few of them).
+        groups = np.split(parts[by_shape], starts[1:])
+        merged = np.array([shapely.coverage_union_all(g) for g in groups], dtype=object)
+        failed = ~shapely.is_valid(merged)
+        if failed.any():
+            merged[failed] = [
+                shapely.make_valid(shapely.multipolygons(g), **keep)
+                for g, bad_merge in zip(groups, failed, strict=True) if bad_merge
+            ]
+        repaired[with_holes] = shapely.difference(repaired[with_holes], merged)
+    failed = ~shapely.is_valid(repaired)
+    if failed.any():
+        repaired[failed] = shapely.make_valid(polygons[bad][failed], **keep)
+    return repaired
+
+
+def to_shapely(contours):
+    """The region inside the contours as a valid shapely geometry.
+
+    Parameters
+    ----------
+    contours : Contours
+        With closed rings (``pad=True``).
+
+    Returns
+    -------
+    shapely.Polygon or shapely.MultiPolygon
+        A Polygon when the region is one piece, else a MultiPolygon (empty
+        when there is no ring).  It is valid (``shapely.is_valid``) for every
+        saddle rule, also with values exactly at iso and missing pixels, and
+        its area equals ``contours.signed_areas().sum()``.
+
+    Raises
+    ------
+    ImportError
+        If shapely 2.1 or later is not installed.
+    ValueError
+        If some ring is open (``pad=False``).
+
+    Notes
+    -----
+    Shapes that touch nothing become polygons unchanged, in one vectorized
+    construction; the others are repaired and merged (module docstring).
+    Coordinates are pixel coordinates (x, y) = (column, row).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from marching_squares import marching_squares
+    >>> image = np.zeros((6, 6)); image[1:5, 1:5] = 1; image[2:4, 2:4] = 0
+    >>> geometry = to_shapely(marching_squares(image, 0.5))
+    >>> geometry.geom_type, len(geometry.interiors), geometry.is_valid
+    ('Polygon', 1, True)
+    """
+    shapely = _import_shapely()
+    _check_closed(contours, "to_shapely")
+    if len(contours) == 0:
+        return shapely.MultiPolygon()
+    polygons, dirty, rings, ring_shape = _polygons(contours)
+    parts = polygons[~dirty]
+    if dirty.any():
+        touching = polygons[dirty]
+        invalid = ~shapely.is_valid(touching)
+        if invalid.any():
+            touching[invalid] = _repair(
+                shapely, polygons, np.flatnonzero(dirty)[invalid], rings, ring_shape
+            )
+        # The shapes never overlap; they may share edges, which a coverage
+        # union dissolves without a general overlay.
+        merged = shapely.coverage_union_all(touching)
+        if not shapely.is_valid(merged):  # pragma: no cover - safety net
+            merged = shapely.union_all(shapely.make_valid(touching))
+        merged = shapely.get_parts(merged)
+        merged = merged[shapely.get_type_id(merged) == shapely.GeometryType.POLYGON]
+        parts = np.concatenate([parts, merged])
+    if parts.size == 1:
+        return parts[0]
+    return shapely.multipolygons(parts)
+
+
+# ----------------------------------------------------------------------------
+# GeoJSON
+# ----------------------------------------------------------------------------
+
+
+def parse_transform(transform) -> np.ndarray:
+    """Return an affine transform as a 2 x 3 matrix ``[[a, b, c], [d, e, f]]``.
+
+    Parameters
+    ----------
+    transform : sequence of 6 or 9 numbers, or array of shape (2, 3) or (3, 3)
+        ``(a, b, c, d, e, f)`` maps pixel coordinates to world coordinates as
+        ``X = a x + b y + c`` and ``Y = d x + e y + f``: the order of the
+        ``affine`` package and of rasterio (an ``affine.Affine`` works as
+        is).  GDAL's geotransform ``(c, a, b, f, d, e)`` must be reordered.
+
+    Raises
+    ------
+    ValueError
+        If it has the wrong size, is not finite, or is singular.
+
+    Examples
+    --------
+    >>> parse_transform((2, 0, 10, 0, -2, 50)).tolist()
+    [[2.0, 0.0, 10.0], [0.0, -2.0, 50.0]]
+    """
+    try:
+        matrix = np.asarray(tuple(transform) if not hasattr(transform, "shape") else transform,
+                            dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(
+            f"transform must be 6 numbers (a, b, c, d, e, f) or a 2x3 / 3x3 matrix, "
+            f"got {transform!r}"
+        ) from None
+    if matrix.shape in ((6,), (9,)):
+        matrix = matrix[:6].reshape(2, 3)
+    elif matrix.shape in ((2, 3), (3, 3)):
+        matrix = matrix[:2]
+    else:
+        raise ValueError(
+            f"transform must be 6 numbers (a, b, c, d, e, f) or a 2x3 / 3x3 matrix, "
+            f"got shape {matrix.shape}"
+        )
+    if not np.isfinite(matrix).all():
+        raise ValueError(f"transform must be finite, got {matrix.tolist()}")
+    if matrix[0, 0] * matrix[1, 1] - matrix[0, 1] * matrix[1, 0] == 0:
+        raise ValueError(f"transform must be invertible, got {matrix.tolist()}")
+    return matrix
+
+
+def _valid_rings(contours):
+    """Valid polygons as flat arrays: coordinates, ring offsets, polygon offsets.
+
+    Uses the rings as they are when no shape needs repair (no shapely
+    needed), else the parts of :func:`to_shapely`.  Rings do not repeat their
+    first point; orientation is not normalized here.
+    """
+    if len(contours) == 0:
+        return np.zeros((0, 2)), np.zeros(1, np.int64), np.zeros(1, np.int64)
+    ring_order, ring_shape, vertex_order, n_shapes = _shape_layout(contours)
+    shape_of_ring = np.empty(len(contours), dtype=np.int64)
+    shape_of_ring[ring_order] = ring_shape
+    if not _dirty_shapes(contours, shape_of_ring, n_shapes).any():
+        lengths = np.diff(np.asarray(contours.offsets))[ring_order]
+        ring_offsets = np.concatenate([[0], np.cumsum(lengths)])
+        polygon_offsets = np.concatenate([[0], np.cumsum(np.bincount(ring_shape))])
+        return np.asarray(contours.vertices)[vertex_order], ring_offsets, polygon_offsets
+    shapely = _import_shapely()
+    parts = shapely.get_parts(to_shapely(contours))
+    if parts.size == 0:
+        return np.zeros((0, 2)), np.zeros(1, np.int64), np.zeros(1, np.int64)
+    _, coords, (ring_offsets, polygon_offsets) = shapely.to_ragged_array(parts)
+    # shapely repeats the first point of every ring: drop it.
+    ring_offsets = np.asarray(ring_offsets, dtype=np.int64)
+    keep = np.ones(len(coords), dtype=bool)
+    keep[ring_offsets[1:] - 1] = False
+    coords = np.asarray(coords)[keep]
+    ring_offsets = ring_offsets - np.arange(ring_offsets.size)
+    return coords, ring_offsets, np.asarray(polygon_offsets, dtype=np.int64)
+
+
+def _ring_areas(coords, ring_offsets):
+    if coords.size == 0:
+        return np.zeros(0)
+    x, y = coords[:, 0], coords[:, 1]
+    following = np.arange(1, len(x) + 1)
+    following[ring_offsets[1:] - 1] = ring_offsets[:-1]
+    return 0.5 * np.add.reduceat(x * y[following] - x[following] * y, ring_offsets[:-1])
+
+
+def to_geojson(contours, transform=None) -> dict:
+    """The region inside the contours as a GeoJSON MultiPolygon (RFC 7946).
+
+    Parameters
+    ----------
+    contours : Contours
+        With closed rings (``pad=True``).
+    transform : affine transform, optional
+        Maps pixel coordinates (x, y) = (column, row), pixel centres at
+        integers, to world coordinates; see :func:`parse_transform`.  For a
+        rasterio transform, which maps the *corner* of pixel (0, 0), pass
+        ``transform * Affine.translation(0.5, 0.5)``.  Default: pixel
+        coordinates.
+
+    Returns
+    -------
+    dict
+        ``{"type": "MultiPolygon", "coordinates": [...]}``, ready for
+        :func:`json.dumps`.  Exteriors are counter-clockwise and holes
+        clockwise in the output coordinates (RFC 7946 section 3.1.6), also
+        under a transform that flips the axes; rings repeat their first
+        position.
+
+    Raises
+    ------
+    ValueError
+        For open rings or a bad transform.
+    ImportError
+        If some shape touches itself or another shape (values exactly at
+        iso, missing pixels) and shapely is not installed to repair it.
+
+    Notes
+    -----
+    The polygons are those of :func:`to_shapely`: without repair needed they
+    are built from the rings directly, in NumPy, without shapely.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from marching_squares import marching_squares
+    >>> image = np.zeros((4, 4)); image[1:3, 1:3] = 1
+    >>> geo = to_geojson(marching_squares(image, 0.5))
+    >>> geo["type"], len(geo["coordinates"]), geo["coordinates"][0][0][:2]
+    ('MultiPolygon', 1, [[0.5, 1.0], [1.0, 0.5]])
+    """
+    _check_closed(contours, "to_geojson")
+    coords, ring_offsets, polygon_offsets = _valid_rings(contours)
+    if transform is not None:
+        matrix = parse_transform(transform)
+        coords = coords @ matrix[:, :2].T + matrix[:, 2]
+    # Orient: exteriors (first ring of each polygon) positive, holes negative.
+    areas = _ring_areas(coords, ring_offsets)
+    is_exterior = np.zeros(ring_offsets.size - 1, dtype=bool)
+    is_exterior[polygon_offsets[:-1]] = True
+    flip = np.where(is_exterior, areas < 0, areas > 0)
+    if flip.any():
+        lengths = np.diff(ring_offsets)
+        ring = np.repeat(np.arange(lengths.size), lengths)
+        local = np.arange(len(coords)) - ring_offsets[ring]
+        mirrored = ring_offsets[ring] + lengths[ring] - 1 - local
+        coords = coords[np.where(flip[ring], mirrored, np.arange(len(coords)))]
+    points = coords.tolist()
+    rings = [
+        points[start:stop] + points[start : start + 1]
+        for start, stop in zip(ring_offsets[:-1].tolist(), ring_offsets[1:].tolist(), strict=True)
+    ]
+    polygons = [
+        rings[start:stop]
+        for start, stop in zip(
+            polygon_offsets[:-1].tolist(), polygon_offsets[1:].tolist(), strict=True
+        )
+    ]
+    return {"type": "MultiPolygon", "coordinates": polygons}
+
+
+# ----------------------------------------------------------------------------
+# SVG
+# ----------------------------------------------------------------------------
+
+_FILL_RULES = ("evenodd", "nonzero")
+# Trailing zeros of a number in path data, after other decimals or alone.
+_ZEROS_AFTER_DIGITS = re.compile(r"(\.\d*?[1-9])0+(?=[ Z])")
+_ZEROS_ONLY = re.compile(r"\.0+(?=[ Z])")
+
+
+def _format_numbers(values, precision: int) -> np.ndarray:
+    """Fixed-point strings without trailing zeros, vectorized."""
+    text = np.char.mod(f"%.{precision}f", np.round(values, precision) + 0.0)
+    if precision > 0:
+        text = np.char.rstrip(np.char.rstrip(text, "0"), ".")
+    return np.where(text == "-0", "0", text)
+
+
+def to_svg(
+    contours,
+    *,
+    fill="black",
+    stroke="none",
+    stroke_width=1.0,
+    fill_rule="evenodd",
+    background=None,
+    precision=3,
+    scale=1.0,
+) -> str:
+    """An SVG document of the shapes, sized to the image.
+
+    Parameters
+    ----------
+    contours : Contours
+        With closed rings (``pad=True``).
+    fill, stroke : str, optional
+        SVG paint of the shapes and of their outlines.
+    stroke_width : float, optional
+        In pixels of the image.
+    fill_rule : {"evenodd", "nonzero"}, optional
+        Both draw the holes as holes: holes run the opposite way to their
+        outer boundary.
+    background : str, optional
+        Paint of a rectangle behind the shapes (none by default).
+    precision : int, optional
+        Decimals of the coordinates.
+    scale : float, optional
+        Size of one pixel in the output, in SVG user units (px).
+
+    Returns
+    -------
+    str
+        A standalone SVG document: ``viewBox`` is the image extent
+        ``-0.5 -0.5 W H`` (pixel centres at integers, row 0 at the top, as
+        the image is displayed), one ``<path>`` per shape (an outer boundary
+        and its holes).
+
+    Raises
+    ------
+    ValueError
+        For open rings or a bad option.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from marching_squares import marching_squares
+    >>> image = np.zeros((4, 4)); image[1:3, 1:3] = 1
+    >>> svg = to_svg(marching_squares(image, 0.5))
+    >>> svg.count("<path"), 'viewBox="-0.5 -0.5 4 4"' in svg
+    (1, True)
+    """
+    _check_closed(contours, "to_svg")
+    if fill_rule not in _FILL_RULES:
+        raise ValueError(f"fill_rule must be one of {_FILL_RULES}, got {fill_rule!r}")
+    precision = int(precision)
+    if not 0 <= precision <= 15:
+        raise ValueError(f"precision must be an integer in [0, 15], got {precision!r}")
+    scale = float(scale)
+    if not (np.isfinite(scale) and scale > 0):
+        raise ValueError(f"scale must be a positive number, got {scale!r}")
+    stroke_width = float(stroke_width)
+    if not (np.isfinite(stroke_width) and stroke_width >= 0):
+        raise ValueError(f"stroke_width must be a non-negative number, got {stroke_width!r}")
+    height, width = contours.shape
+    header = (
+        f'<svg xmlns="http://www.w3.org/2000/svg" width="{_num(width * scale)}" '
+        f'height="{_num(height * scale)}" viewBox="-0.5 -0.5 {width} {height}">\n'
+    )
+    parts = [header]
+    if background is not None:
+        parts.append(
+            f'<rect x="-0.5" y="-0.5" width="{width}" height="{height}" '
+            f"fill={quoteattr(str(background))}/>\n"
+        )
+    parts.append(
+        f"<g fill={quoteattr(str(fill))} stroke={quoteattr(str(stroke))} "
+        f'stroke-width="{_num(stroke_width)}" fill-rule="{fill_rule}">\n'
+    )
+    if len(contours):
+        ring_order, ring_shape, vertex_order, n_shapes = _shape_layout(contours)
+        vertices = np.asarray(contours.vertices)[vertex_order]
+        lengths = np.diff(np.asarray(contours.offsets))[ring_order]
+        # Every vertex becomes " x y"; a ring starts with "M" and ends with "Z";
+        # a shape starts with '<path d="' and ends with '"/>'.  The pieces make
+        # one %-format template, filled in one C-level formatting pass.
+        pair = f" %.{precision}f %.{precision}f"
+        pieces = np.full(len(vertices), pair, dtype=object)
+        ring_starts = np.concatenate([[0], np.cumsum(lengths)[:-1]])
+        ring_ends = ring_starts + lengths - 1
+        first_ring = np.ones(lengths.size, dtype=bool)
+        first_ring[1:] = ring_shape[1:] != ring_shape[:-1]
+        last_ring = np.ones(lengths.size, dtype=bool)
+        last_ring[:-1] = ring_shape[1:] != ring_shape[:-1]
+        pieces[ring_starts] = np.where(first_ring, '<path d="M', "M").astype(object) + pair
+        pieces[ring_ends] = pieces[ring_ends] + np.where(last_ring, 'Z"/>\n', "Z").astype(object)
+        rounded = np.round(vertices, precision) + 0.0  # + 0.0 turns -0.0 into 0.0
+        text = "".join(pieces.tolist()) % tuple(rounded.ravel().tolist())
+        if precision > 0:  # drop trailing zeros: "2.500" -> "2.5", "3.000" -> "3"
+            text = _ZEROS_ONLY.sub("", _ZEROS_AFTER_DIGITS.sub(r"\1", text))
+        parts.append(text)
+    parts.append("</g>\n</svg>\n")
+    return "".join(parts)
+
+
+def _num(value: float) -> str:
+    return str(_format_numbers(np.array([float(value)]), 6)[0])
+
+
+# ----------------------------------------------------------------------------
+# matplotlib
+# ----------------------------------------------------------------------------
+
+
+def to_path(contours):
+    """All rings as one compound matplotlib Path, for filled drawing.
+
+    Every ring is a closed subpath (MOVETO, LINETO..., CLOSEPOLY).  Holes
+    run opposite to their outer boundaries, so the path fills correctly with
+    matplotlib's nonzero rule.  Coordinates are (x, y) = (column, row): draw
+    it over ``imshow(image)`` or invert the y axis.
+
+    Raises
+    ------
+    ValueError
+        For open rings (``pad=False``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from marching_squares import marching_squares
+    >>> image = np.zeros((4, 4)); image[1:3, 1:3] = 1
+    >>> path = to_path(marching_squares(image, 0.5))
+    >>> len(path.vertices), path.codes[[0, 1, -1]].tolist()
+    (9, [1, 2, 79])
+    """
+    from matplotlib.path import Path
+
+    _check_closed(contours, "to_path")
+    vertices = np.asarray(contours.vertices)
+    offsets = np.asarray(contours.offsets)
+    count = len(contours)
+    if count == 0:
+        return Path(np.zeros((0, 2)), np.zeros(0, dtype=Path.code_type))
+    # Insert one closing vertex (a copy of the first) after every ring.
+    total = len(vertices) + count
+    closing_at = offsets[1:] + np.arange(count)  # positions in the output
+    is_vertex = np.ones(total, dtype=bool)
+    is_vertex[closing_at] = False
+    out = np.empty((total, 2))
+    out[is_vertex] = vertices
+    out[closing_at] = vertices[offsets[:-1]]
+    codes = np.full(total, Path.LINETO, dtype=Path.code_type)
+    codes[closing_at] = Path.CLOSEPOLY
+    codes[offsets[:-1] + np.arange(count)] = Path.MOVETO
+    return Path(out, codes)
+
+
+def plot(contours, ax=None, *, filled=True, **kwargs):
+    """Draw the contours on a matplotlib Axes.
+
+    Parameters
+    ----------
+    contours : Contours
+    ax : matplotlib.axes.Axes, optional
+        Default: the current Axes.
+    filled : bool, optional
+        Fill the shapes (holes as holes) with one PathPatch (needs closed
+        rings), or draw the rings and open chains as lines with one
+        LineCollection.
+    **kwargs
+        Passed to :class:`~matplotlib.patches.PathPatch` or
+        :class:`~matplotlib.collections.LineCollection`.
+
+    Returns
+    -------
+    matplotlib.artist.Artist
+        The patch or the collection.
+
+    Notes
+    -----
+    Coordinates are (x, y) = (column, row); over ``ax.imshow(image)`` (row 0
+    at the top) the contours line up with the pixels.  On a fresh Axes the y
+    axis points up, so call ``ax.invert_yaxis()`` to see the image's
+    orientation.
+
+    Examples
+    --------
+    >>> import numpy as np, matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> from marching_squares import marching_squares
+    >>> image = np.zeros((4, 4)); image[1:3, 1:3] = 1
+    >>> fig, ax = plt.subplots()
+    >>> artist = plot(marching_squares(image, 0.5), ax, facecolor="tab:blue")
+    >>> type(artist).__name__
+    'PathPatch'
+    >>> plt.close(fig)
+    """
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        ax = plt.gca()
+    if filled:
+        from matplotlib.patches import PathPatch
+
+        artist = PathPatch(to_path(contours), **kwargs)
+        ax.add_patch(artist)
+    else:
+        from matplotlib.collections import LineCollection
+
+        segments = []
+        for ring, is_closed in zip(contours.rings(), np.asarray(contours.closed), strict=True):
+            segments.append(np.vstack([ring, ring[:1]]) if is_closed else ring)
+        artist = LineCollection(segments, **kwargs)
+        ax.add_collection(artist)
+    if len(contours):
+        ax.update_datalim(np.asarray(contours.vertices))
+        ax.autoscale_view()
+    return artist
+
+
+def dumps_geojson(geometry: dict, properties=None) -> str:
+    """A GeoJSON FeatureCollection text with one feature for `geometry`."""
+    feature = {"type": "Feature", "properties": dict(properties or {}), "geometry": geometry}
+    return json.dumps({"type": "FeatureCollection", "features": [feature]})

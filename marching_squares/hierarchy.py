@@ -1,0 +1,469 @@
+"""Which ring encloses which: the nesting of the rings, in one sorting pass.
+
+The rings of marching squares never cross, so they nest like the contour
+lines of a map: every ring has a *nearest enclosing ring* (its parent) or
+none, and the rings form a forest.  Outer boundaries sit at even depth and
+have positive area; holes sit at odd depth and have negative area; an outer
+boundary's holes are its children.
+
+How it is computed
+------------------
+Testing every ring against every other costs O(R^2) point-in-polygon tests.
+Instead the rings are cut by horizontal scan lines, and all crossings are
+sorted once:
+
+1. Every edge of a ring lies in one cell of the dual grid, so it spans at
+   most one cell row, and it can only meet the horizontal line through the
+   pixel row ``y = r`` at one of its end points.  The scan lines are taken an
+   infinitesimal distance *below* each pixel row, ``y = r + 0``: an edge
+   crosses one iff its upper end point lies exactly on the row and its lower
+   end point below it.  Where such a line crosses an edge, its position is
+   ``x_up + 0 * slope``, so the crossings of a line are ordered exactly by
+   ``(x_up, slope)`` - no floating-point intersection is ever computed.
+2. Two edges can only tie in both keys where they overlap: along a grid edge
+   or a saddle cell's diagonal whose end pixels are exactly at iso (a strip
+   of zero width outside), or next to a missing pixel or the border (inside).
+   The strip is inside iff one of its ends is the centre of an inside pixel
+   (read from ``cases``), and that says which of the two opposite edges is
+   on the left.
+3. All crossings of all lines are sorted at once (one ``argsort`` of a float
+   key, refined exactly where keys are within rounding error).  The first
+   crossing of ring *k* in that order is its leftmost crossing on its
+   topmost line; the open interval just to its left touches ring *k* from
+   outside, and the crossing just before it, of ring *j*, bounds the same
+   face.  If that face lies on the enclosing side of *j* (the inside of an
+   outer boundary, the outside of a hole: read off the direction of *j*'s
+   edge and the sign of *j*'s area), then *j* is the parent of *k*;
+   otherwise *j* is a sibling of *k* and they share a parent.  No crossing
+   before it means the face is the unbounded one: no parent.
+4. The few rings that cross no such line hang from a pixel row (they lie
+   within one cell row and touch its lower row only; this happens next to
+   missing pixels, the border, or pixels exactly at iso).  They are handled
+   the same way with lines an infinitesimal distance *above* those rows.
+   Rings of zero height (a strip one pixel wide lying on a row) cross
+   neither and are queried from just below the midpoint of one of their
+   edges.
+5. "Same parent as *j*" links are resolved by pointer jumping, and depths by
+   list ranking: O(log R) vectorized passes, no Python loop per ring.
+
+Cost: O(N log N) time and O(N) memory for N vertices (the sort dominates),
+whatever the number or the nesting of the rings.  Rings that touch each other
+or themselves at a pixel centre (values exactly at iso, missing pixels) are
+handled exactly by step 2 and the topological rule of step 3: the parent is
+always the outer boundary of the connected region that a ring bounds from
+outside.
+
+The rings must be closed (``pad=True``, the default): an open chain cut at the
+image border encloses nothing, so :func:`ring_hierarchy` raises a
+``ValueError`` for a result with open chains.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["ring_hierarchy", "inside_from_cases", "shape_index", "holes_of", "shapes"]
+
+
+def inside_from_cases(cases, shape) -> np.ndarray:
+    """Recover the inside mask of the image from the case numbers of its cells.
+
+    Parameters
+    ----------
+    cases : ndarray of uint8, shape (H - 1, W - 1)
+        Case numbers; bit 8 / 4 / 2 / 1 set means corner D / C / B / A is
+        outside.
+    shape : (int, int)
+        (H, W), both at least 2.
+
+    Returns
+    -------
+    ndarray of bool, shape (H, W)
+
+    Examples
+    --------
+    >>> inside_from_cases(np.array([[7]], np.uint8), (2, 2)).astype(int)
+    array([[1, 0],
+           [0, 0]])
+    """
+    cases = np.asarray(cases, dtype=np.uint8)
+    height, width = shape
+    if cases.shape != (height - 1, width - 1) or height < 2 or width < 2:
+        raise ValueError(
+            f"cases must have shape (H - 1, W - 1) = {(height - 1, width - 1)} "
+            f"for an image of shape {shape}, got {cases.shape}"
+        )
+    inside = np.empty((height, width), dtype=bool)
+    inside[:-1, :-1] = (cases & 8) == 0  # D, upper left
+    inside[-1, :-1] = (cases[-1] & 1) == 0  # A, lower left, of the last cell row
+    inside[:-1, -1] = (cases[:, -1] & 4) == 0  # C, upper right, of the last column
+    inside[-1, -1] = (cases[-1, -1] & 2) == 0  # B
+    return inside
+
+
+def _on_inside_pixel(inside, x, row) -> np.ndarray:
+    """Whether each point (x, row) is the centre of an inside pixel."""
+    on_pixel = x == np.floor(x)
+    result = np.zeros(x.shape, dtype=bool)
+    result[on_pixel] = inside[row[on_pixel], x[on_pixel].astype(np.int64)]
+    return result
+
+
+def _segments(vertices, offsets):
+    """Start and end point of every edge of the closed rings."""
+    n = len(vertices)
+    following = np.arange(1, n + 1)
+    following[offsets[1:] - 1] = offsets[:-1]
+    return vertices, vertices[following]
+
+
+def ring_hierarchy(contours) -> tuple[np.ndarray, np.ndarray]:
+    """Nearest enclosing ring and nesting depth of every ring.
+
+    Parameters
+    ----------
+    contours : Contours
+        A result of :func:`marching_squares.marching_squares` with closed
+        rings (or of :func:`marching_squares.bands`).
+
+    Returns
+    -------
+    parents : ndarray of int64, shape (R,)
+        The index of the nearest ring that encloses each ring, -1 for none.
+    depth : ndarray of int64, shape (R,)
+        How many rings enclose each ring: 0 for the outermost.  Outer
+        boundaries (positive area) have even depth, holes (negative area)
+        odd depth, and the parent of a ring at depth d > 0 has depth d - 1.
+
+    Raises
+    ------
+    ValueError
+        If some ring is an open chain (``pad=False``).
+
+    Notes
+    -----
+    See the module docstring for the method.  Cost: one sort of the edges
+    that cross the scan lines, O(N log N) for N vertices, and O(log R)
+    vectorized passes to resolve sibling links and depths.
+
+    A ring is "enclosed" in the topological sense that holds even where
+    rings touch at a pixel centre: the parent of an outer boundary is the
+    hole (or nothing) that bounds the outside region around it, and the
+    parent of a hole is the outer boundary of the region the hole is cut
+    out of.  A degenerate ring of zero area (a strip of zero width next to
+    missing pixels or made of pixels exactly at iso) counts as an outer
+    boundary if it runs through inside pixel centres, else as a hole.
+
+    Examples
+    --------
+    >>> from marching_squares import marching_squares
+    >>> image = np.zeros((7, 7)); image[1:6, 1:6] = 1; image[2:5, 2:5] = 0
+    >>> image[3, 3] = 1                      # a square, its hole, an island
+    >>> parents, depth = ring_hierarchy(marching_squares(image, 0.5))
+    >>> parents.tolist(), depth.tolist()
+    ([-1, 0, 1], [0, 1, 2])
+    """
+    count = len(contours)
+    if count == 0:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    closed = np.asarray(contours.closed)
+    if not closed.all():
+        raise ValueError(
+            f"parents and depth need closed rings, but {int((~closed).sum())} of the "
+            f"{count} rings are open chains cut at the image border; call "
+            "marching_squares(..., pad=True) (the default) to close them"
+        )
+    vertices = np.asarray(contours.vertices, dtype=np.float64)
+    offsets = np.asarray(contours.offsets, dtype=np.int64)
+    inside = inside_from_cases(contours.cases, contours.shape)
+    ring = np.repeat(np.arange(count), np.diff(offsets))
+    start, end = _segments(vertices, offsets)
+    x0, y0 = start[:, 0], start[:, 1]
+    x1, y1 = end[:, 0], end[:, 1]
+
+    # Outer boundary or hole: the sign of the area; for zero-area strips,
+    # whether they run through inside pixel centres.
+    areas = np.asarray(contours.signed_areas())
+    outer = areas > 0
+    flat = np.flatnonzero(areas == 0)
+    if flat.size:
+        on_centre = (x0 == np.floor(x0)) & (y0 == np.floor(y0))
+        through_inside = np.zeros(len(vertices), dtype=bool)
+        cx, cy = x0[on_centre].astype(np.int64), y0[on_centre].astype(np.int64)
+        through_inside[on_centre] = inside[cy, cx]
+        hits = np.bincount(ring[through_inside], minlength=count) > 0
+        outer[flat] = hits[flat]
+
+    edges = (x0, y0, x1, y1, ring, inside, contours.shape[1])
+    # Lines just below each pixel row (y = r + 0): every ring but the few
+    # that hang from a row (or lie flat on it) crosses one.
+    neighbour, inside_right, queried = _nearest_on_lines(*edges, below=True)
+    lonely = np.flatnonzero(~queried)
+    if lonely.size:
+        # Lines just above the rows (y = r - 0), only on the rows where a
+        # lonely ring ends: every ring that hangs from a row crosses one.
+        rows = np.unique(np.floor(np.maximum.reduceat(y0, offsets[:-1])[lonely]))
+        near, right, hit = _nearest_on_lines(*edges, below=False, rows=rows)
+        take = lonely[hit[lonely]]
+        neighbour[take], inside_right[take] = near[take], right[take]
+        flat_rings = lonely[~hit[lonely]]
+        if flat_rings.size:
+            # Rings of zero height: seen from just below the midpoint of one
+            # of their edges.
+            near, right = _query_points_below(*edges, offsets, flat_rings)
+            neighbour[flat_rings], inside_right[flat_rings] = near, right
+    direct = (neighbour >= 0) & (inside_right == outer[np.maximum(neighbour, 0)])
+    parents = _resolve_siblings(neighbour, direct)
+    return parents, _depths(parents)
+
+
+def _crossings(x0, y0, x1, y1, ring, inside, *, below, rows=None):
+    """The edges that cross the lines y = r + 0 (`below`) or y = r - 0.
+
+    Returns, per crossing edge: its index, row, x on the row, slope (the
+    change of x per unit of distance from the row), tie key and whether the
+    edge runs downwards (towards larger y).
+    """
+    y_up = np.minimum(y0, y1)
+    y_down = np.maximum(y0, y1)
+    on_row = y_up if below else y_down  # the end point that must lie on the row
+    crossing = (y_down > y_up) & (on_row == np.floor(on_row))
+    if rows is not None:
+        crossing &= np.isin(on_row, rows)
+    seg = np.flatnonzero(crossing)
+    down = y1[seg] > y0[seg]
+    starts_on_row = down if below else ~down  # the start point is on the row
+    x_row = np.where(starts_on_row, x0[seg], x1[seg])
+    x_far = np.where(starts_on_row, x1[seg], x0[seg])
+    y_far = np.where(starts_on_row, y1[seg], y0[seg])
+    row = on_row[seg].astype(np.int64)
+    slope = (x_far - x_row) / np.abs(y_far - row)
+    # Tie break between two overlapping edges (a strip of zero width): the
+    # inside lies on the left of every edge, so an edge running downwards has
+    # the inside on its -x side.  Of an outside strip's two edges the left
+    # one runs downwards; of an inside strip's, the left one runs upwards.
+    # The strip is inside iff one of its ends is an inside pixel's centre
+    # (pixels exactly at iso make outside strips, pixels next to a missing
+    # one or the border inside strips).
+    strip_inside = _on_inside_pixel(inside, x_row, row)
+    far_on_row = y_far == np.floor(y_far)
+    strip_inside[far_on_row] |= _on_inside_pixel(
+        inside, x_far[far_on_row], y_far[far_on_row].astype(np.int64)
+    )
+    tie = (down == strip_inside).astype(np.int8)  # 0 for the left edge
+    return seg, row, x_row, slope, tie, down
+
+
+def _nearest_on_lines(x0, y0, x1, y1, ring, inside, width, *, below, rows=None):
+    """For each ring, the ring crossed just left of its leftmost crossing.
+
+    Returns
+    -------
+    neighbour : ndarray of int64, shape (R,)
+        The ring whose crossing comes just before the first crossing of each
+        ring on the same line, -1 if none (or if the ring crosses no line).
+    inside_right : ndarray of bool, shape (R,)
+        Whether the inside of that neighbour lies on its +x side there (its
+        edge runs upwards).
+    queried : ndarray of bool, shape (R,)
+        Whether the ring crosses a line at all.
+    """
+    count = int(ring[-1]) + 1 if ring.size else 0
+    seg, row, x_row, slope, tie, down = _crossings(
+        x0, y0, x1, y1, ring, inside, below=below, rows=rows
+    )
+    neighbour = np.full(count, -1, dtype=np.int64)
+    inside_right = np.zeros(count, dtype=bool)
+    queried = np.zeros(count, dtype=bool)
+    if seg.size == 0:
+        return neighbour, inside_right, queried
+    order = _sort_crossings(row, x_row, slope, tie, width)
+    sorted_ring = ring[seg][order]
+    sorted_row = row[order]
+    first = np.empty(count, dtype=np.int64)
+    positions = np.arange(order.size)
+    first[sorted_ring[::-1]] = positions[::-1]  # the first occurrence wins
+    queried[sorted_ring] = True
+    rings = np.flatnonzero(queried)
+    at = first[rings]
+    before = at - 1
+    same_line = before >= 0
+    same_line[same_line] = sorted_row[before[same_line]] == sorted_row[at[same_line]]
+    found = rings[same_line]
+    neighbour[found] = sorted_ring[before[same_line]]
+    inside_right[found] = ~down[order][before[same_line]]
+    return neighbour, inside_right, queried
+
+
+def _query_points_below(x0, y0, x1, y1, ring, inside, width, offsets, targets):
+    """Nearest crossing left of a point just below an edge of each target.
+
+    For rings of zero height (all vertices on one row): the point is the
+    midpoint of their first edge, moved an infinitesimal distance down.
+    """
+    first_edge = offsets[targets]
+    q_row = y0[first_edge].astype(np.int64)
+    q_x = 0.5 * (x0[first_edge] + x1[first_edge])
+    seg, row, x_row, slope, tie, down = _crossings(
+        x0, y0, x1, y1, ring, inside, below=True, rows=np.unique(q_row)
+    )
+    n_cross = seg.size
+    rows = np.concatenate([row, q_row])
+    xs = np.concatenate([x_row, q_x])
+    order = _sort_crossings(
+        rows, xs, np.concatenate([slope, np.zeros(targets.size)]),
+        np.concatenate([tie, np.zeros(targets.size, np.int8)]), width,
+    )
+    is_real = order < n_cross
+    positions = np.arange(order.size)
+    last_real = np.maximum.accumulate(np.where(is_real, positions, -1))
+    where = np.empty(targets.size, dtype=np.int64)
+    where[order[~is_real] - n_cross] = positions[~is_real]
+    before = np.where(where > 0, last_real[np.maximum(where - 1, 0)], -1)
+    ok = before >= 0
+    ok[ok] = rows[order[before[ok]]] == q_row[ok]
+    neighbour = np.full(targets.size, -1, dtype=np.int64)
+    inside_right = np.zeros(targets.size, dtype=bool)
+    hit = order[before[ok]]
+    neighbour[ok] = ring[seg[hit]]
+    inside_right[ok] = ~down[hit]
+    return neighbour, inside_right
+
+
+def _sort_crossings(rows, xs, slopes, ties, width) -> np.ndarray:
+    """The order of the crossings by (row, x, slope, tie), exactly.
+
+    A four-key ``np.lexsort`` is several times slower than one ``argsort`` of
+    the float key ``row * (W + 1) + x``, which orders all crossings correctly
+    except possibly those whose keys lie within rounding error of each other
+    (exact ties at pixel centres, and coordinates closer than about 1e-9).
+    Those runs of near-equal keys are re-sorted exactly with ``lexsort``.
+    """
+    key = rows * (width + 1.0) + xs
+    order = np.argsort(key, kind="stable")
+    if order.size < 2:
+        return order
+    sorted_key = key[order]
+    tolerance = 8 * np.finfo(np.float64).eps * max(float(sorted_key[-1]), 1.0)
+    close = np.diff(sorted_key) <= tolerance
+    if close.any():
+        in_run = np.zeros(order.size, dtype=bool)
+        in_run[:-1] |= close
+        in_run[1:] |= close
+        run = np.cumsum(np.concatenate([[True], ~close]))
+        picked = np.flatnonzero(in_run)
+        sub = order[picked]
+        exact = np.lexsort((ties[sub], slopes[sub], xs[sub], rows[sub], run[picked]))
+        order[picked] = sub[exact]
+    return order
+
+
+def _resolve_siblings(neighbour, direct) -> np.ndarray:
+    """Parents from "parent is j" (direct) and "same parent as j" links."""
+    parents = np.where(direct, neighbour, -1).astype(np.int64)
+    pending = np.flatnonzero((neighbour >= 0) & ~direct)
+    link = neighbour.astype(np.int64).copy()
+    resolved = np.ones(neighbour.size, dtype=bool)
+    resolved[pending] = False
+    limit = 2 * int(np.log2(max(neighbour.size, 2))) + 8
+    for _ in range(limit):
+        if pending.size == 0:
+            return parents
+        target = link[pending]
+        ready = resolved[target]
+        done = pending[ready]
+        parents[done] = parents[target[ready]]
+        resolved[done] = True
+        waiting = pending[~ready]
+        link[waiting] = link[target[~ready]]
+        pending = waiting
+    raise RuntimeError("ring hierarchy: sibling links do not terminate (a bug; please report)")
+
+
+def _depths(parents) -> np.ndarray:
+    """Number of ancestors of every node of a forest, by list ranking."""
+    depth = (parents >= 0).astype(np.int64)
+    jump = parents.copy()
+    while True:
+        active = np.flatnonzero(jump >= 0)
+        if active.size == 0:
+            return depth
+        targets = jump[active]
+        depth[active] = depth[active] + depth[targets]
+        jump[active] = jump[targets]
+
+
+def shape_index(parents, depth) -> tuple[np.ndarray, np.ndarray]:
+    """Which shape every ring belongs to.
+
+    Parameters
+    ----------
+    parents, depth : ndarray of int64, shape (R,)
+        From :func:`ring_hierarchy`.
+
+    Returns
+    -------
+    outers : ndarray of int64, shape (S,)
+        The outer ring of each shape, in ring order.
+    shape : ndarray of int64, shape (R,)
+        The shape of each ring: its own for an outer ring, its parent's for a
+        hole.
+
+    Examples
+    --------
+    >>> shape_index(np.array([-1, 0, 1, -1]), np.array([0, 1, 2, 0]))
+    (array([0, 2, 3]), array([0, 0, 1, 2]))
+    """
+    parents = np.asarray(parents, dtype=np.int64)
+    depth = np.asarray(depth, dtype=np.int64)
+    is_outer = depth % 2 == 0
+    outers = np.flatnonzero(is_outer)
+    number = np.full(parents.size, -1, dtype=np.int64)
+    number[outers] = np.arange(outers.size)
+    owner = np.where(is_outer, np.arange(parents.size), parents)
+    return outers, number[owner]
+
+
+def holes_of(parents, depth, ring: int) -> np.ndarray:
+    """The holes of outer ring `ring`: its children, in ring order.
+
+    Raises
+    ------
+    IndexError
+        If `ring` is out of range.
+    ValueError
+        If `ring` is itself a hole.
+
+    Examples
+    --------
+    >>> holes_of(np.array([-1, 0, 0]), np.array([0, 1, 1]), 0)
+    array([1, 2])
+    """
+    count = len(parents)
+    k = int(ring)
+    if not -count <= k < count:
+        raise IndexError(f"ring index {ring} out of range for {count} rings")
+    k %= count
+    if depth[k] % 2:
+        raise ValueError(
+            f"ring {k} is a hole (depth {int(depth[k])}); holes_of takes an outer ring, "
+            f"for example its parent {int(parents[k])}"
+        )
+    return np.flatnonzero(np.asarray(parents) == k)
+
+
+def shapes(parents, depth) -> list[tuple[int, np.ndarray]]:
+    """Every outer ring with its holes, as ``(outer, holes)`` index pairs.
+
+    Examples
+    --------
+    >>> [(o, h.tolist()) for o, h in shapes(np.array([-1, 0, -1]), np.array([0, 1, 0]))]
+    [(0, [1]), (2, [])]
+    """
+    outers, shape = shape_index(parents, depth)
+    is_hole = np.asarray(depth) % 2 == 1
+    holes = np.flatnonzero(is_hole)
+    holes = holes[np.argsort(shape[holes], kind="stable")]
+    counts = np.bincount(shape[holes], minlength=outers.size)
+    pieces = np.split(holes, np.cumsum(counts)[:-1]) if outers.size else []
+    return [(int(o), h) for o, h in zip(outers, pieces, strict=True)]

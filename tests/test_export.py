@@ -1,0 +1,282 @@
+"""Export: to_shapely, to_geojson, to_svg, to_path and plot.
+
+Oracles: shapely's validity check and areas, the shoelace areas of the
+rings, matplotlib's point-in-path test against the pixel mask, an XML parse
+of the SVG, and GeoJSON orientation checked by the shoelace formula.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import xml.etree.ElementTree as ET
+
+import matplotlib
+import numpy as np
+import pytest
+import shapely
+from geometry import distance_to_segments, make_smooth_field, ring_segments, shoelace
+
+from marching_squares import marching_squares
+from marching_squares.export import parse_transform, to_geojson, to_shapely
+
+matplotlib.use("Agg")
+
+SADDLE_RULES = ("separate", "join", "mean", "asymptotic")
+
+
+def quantized(seed, shape=(18, 22), levels=4, nan_fraction=0.0):
+    rng = np.random.default_rng(seed)
+    image = rng.integers(0, levels, shape).astype(float)
+    if nan_fraction:
+        image[rng.random(shape) < nan_fraction] = np.nan
+    return image
+
+
+# ----------------------------------------------------------------------------
+# shapely
+# ----------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("rule", SADDLE_RULES)
+@pytest.mark.parametrize("seed", range(5))
+def test_to_shapely_valid_on_smooth_fields(seed, rule):
+    contours = marching_squares(make_smooth_field((40, 50), seed, sigma=1.2), 0.1, saddle=rule)
+    geometry = contours.to_shapely()
+    assert shapely.is_valid(geometry), shapely.is_valid_reason(geometry)
+    assert geometry.area == pytest.approx(contours.signed_areas().sum(), rel=1e-12)
+    # One polygon per shape, holes included, when nothing touches.
+    parts = shapely.get_parts(geometry)
+    assert len(parts) == len(contours.shapes())
+    assert sum(len(p.interiors) for p in parts) == int((contours.depth % 2).sum())
+
+
+@pytest.mark.parametrize("rule", SADDLE_RULES)
+@pytest.mark.parametrize("seed", range(12))
+def test_to_shapely_valid_with_values_exactly_at_iso(seed, rule):
+    """Integer images: many pixels exactly at iso, rings touch everywhere."""
+    image = quantized(seed, nan_fraction=0.1 if seed % 3 == 0 else 0.0)
+    for iso in (0.0, 1.0, 2.0):
+        for interpolate in (True, False):
+            contours = marching_squares(image, iso, saddle=rule, interpolate=interpolate)
+            geometry = to_shapely(contours)
+            assert shapely.is_valid(geometry), shapely.is_valid_reason(geometry)
+            assert geometry.area == pytest.approx(contours.signed_areas().sum(), abs=1e-9)
+
+
+def test_to_shapely_structure():
+    image = np.zeros((9, 9))
+    image[1:8, 1:8] = 1
+    image[3:6, 3:6] = 0
+    geometry = marching_squares(image, 0.5).to_shapely()
+    assert geometry.geom_type == "Polygon" and len(geometry.interiors) == 1
+    image[4, 4] = 1  # an island in the hole
+    geometry = marching_squares(image, 0.5).to_shapely()
+    assert geometry.geom_type == "MultiPolygon" and len(geometry.geoms) == 2
+    assert marching_squares(np.zeros((3, 3)), 0.5).to_shapely().is_empty
+
+
+def test_touching_shapes_are_merged():
+    # Two squares that share a column of pixels exactly at iso.
+    image = np.zeros((5, 7))
+    image[1:4, 1:3] = 2.0
+    image[1:4, 4:6] = 2.0
+    image[1:4, 3] = 1.0  # exactly at iso
+    contours = marching_squares(image, 1.0)
+    assert len(contours) == 2
+    geometry = contours.to_shapely()
+    assert geometry.is_valid and geometry.geom_type == "Polygon"
+    assert geometry.area == pytest.approx(contours.signed_areas().sum())
+
+
+def test_missing_shapely_gives_a_clear_error(monkeypatch):
+    monkeypatch.setitem(sys.modules, "shapely", None)
+    image = np.zeros((6, 6))
+    image[1:5, 1:5] = 1
+    contours = marching_squares(image, 0.5)
+    with pytest.raises(ImportError, match=r"marching-squares\[geo\]"):
+        contours.to_shapely()
+    # GeoJSON needs no shapely when nothing must be repaired ...
+    assert len(to_geojson(contours)["coordinates"]) == 1
+    # ... but does when shapes touch.
+    image[2, 1:5] = 0.5
+    with pytest.raises(ImportError, match="shapely"):
+        to_geojson(marching_squares(image, 0.5))
+
+
+# ----------------------------------------------------------------------------
+# GeoJSON
+# ----------------------------------------------------------------------------
+
+
+def geojson_areas(geometry):
+    """Shoelace area of every ring of a GeoJSON MultiPolygon, per polygon."""
+    return [[shoelace(np.asarray(ring)[:-1]) for ring in polygon]
+            for polygon in geometry["coordinates"]]
+
+
+@pytest.mark.parametrize("case", ["smooth", "quantized"])
+def test_geojson_round_trip(case):
+    if case == "smooth":
+        contours = marching_squares(make_smooth_field((30, 40), 7), 0.2)
+    else:
+        contours = marching_squares(quantized(3), 1.0, saddle="join")
+    geometry = contours.to_geojson()
+    assert geometry["type"] == "MultiPolygon"
+    text = json.dumps(geometry)
+    back = shapely.geometry.shape(json.loads(text))
+    assert back.is_valid
+    assert back.area == pytest.approx(contours.signed_areas().sum(), abs=1e-9)
+    for polygon in geometry["coordinates"]:
+        for ring in polygon:
+            assert ring[0] == ring[-1]  # closed
+    for areas in geojson_areas(geometry):
+        assert areas[0] > 0  # exterior counter-clockwise (RFC 7946)
+        assert all(a < 0 for a in areas[1:])  # holes clockwise
+
+
+def test_geojson_transform():
+    image = np.zeros((10, 12))
+    image[2:8, 2:10] = 1
+    image[4:6, 4:8] = 0
+    contours = marching_squares(image, 0.5)
+    # A north-up raster: 2 m pixels, y flipped, origin at (500, 1000).
+    transform = (2.0, 0.0, 500.0, 0.0, -2.0, 1000.0)
+    geometry = contours.to_geojson(transform=transform)
+    areas = geojson_areas(geometry)
+    assert areas[0][0] > 0 and areas[0][1] < 0  # still RFC 7946 orientation
+    total = sum(sum(a) for a in areas)
+    assert total == pytest.approx(4.0 * contours.signed_areas().sum())
+    first = np.asarray(geometry["coordinates"][0][0])
+    pixel = contours.vertices
+    assert first[:, 0].min() == pytest.approx(500.0 + 2.0 * pixel[:, 0].min())
+    assert first[:, 1].max() == pytest.approx(1000.0 - 2.0 * pixel[:, 1].min())
+    np.testing.assert_array_equal(parse_transform(np.array(transform).reshape(2, 3)),
+                                  parse_transform(list(transform) + [0, 0, 1]))
+
+
+@pytest.mark.parametrize(
+    "bad, message",
+    [((1, 2, 3), "6 numbers"), ((1, 0, 0, 0, 0, 0), "invertible"),
+     ((1, 0, np.nan, 0, 1, 0), "finite"), ("abc", "6 numbers")],
+)
+def test_geojson_bad_transform(bad, message):
+    contours = marching_squares(np.eye(4), 0.5)
+    with pytest.raises(ValueError, match=message):
+        contours.to_geojson(transform=bad)
+
+
+# ----------------------------------------------------------------------------
+# SVG, matplotlib
+# ----------------------------------------------------------------------------
+
+
+def svg_rings(path_data):
+    """Rings of an SVG path made of 'M x y x y ... Z' subpaths."""
+    rings = []
+    for part in path_data.split("M")[1:]:
+        numbers = np.array(part.replace("Z", " ").split(), dtype=float)
+        rings.append(numbers.reshape(-1, 2))
+    return rings
+
+
+def test_svg_document():
+    contours = marching_squares(make_smooth_field((30, 40), 2), 0.3)
+    svg = contours.to_svg(fill="#123456", fill_rule="nonzero", precision=4)
+    root = ET.fromstring(svg)
+    assert root.tag.endswith("svg")
+    assert root.get("viewBox") == "-0.5 -0.5 40 30"
+    assert (root.get("width"), root.get("height")) == ("40", "30")
+    group = root.find("{http://www.w3.org/2000/svg}g")
+    assert group.get("fill") == "#123456" and group.get("fill-rule") == "nonzero"
+    paths = group.findall("{http://www.w3.org/2000/svg}path")
+    assert len(paths) == len(contours.shapes())
+    # The path data are the rings, outer ring first, to 4 decimals.
+    by_shape = {outer: holes for outer, holes in contours.shapes()}
+    for path, (outer, holes) in zip(paths, by_shape.items(), strict=True):
+        rings = svg_rings(path.get("d"))
+        assert len(rings) == 1 + len(holes)
+        np.testing.assert_allclose(rings[0], contours[outer], atol=5e-5)
+        total = sum(shoelace(r) for r in rings)
+        expected = contours.signed_areas()[[outer, *holes]].sum()
+        assert total == pytest.approx(expected, abs=1e-3)
+
+
+def test_svg_options_and_errors():
+    contours = marching_squares(np.eye(5), 0.5)
+    svg = contours.to_svg(background="white", scale=3, stroke="red", stroke_width=0.5)
+    root = ET.fromstring(svg)
+    assert (root.get("width"), root.get("height")) == ("15", "15")
+    assert root.find("{http://www.w3.org/2000/svg}rect").get("fill") == "white"
+    assert ET.fromstring(contours.to_svg(fill='a"b<')).find(  # attribute escaped
+        "{http://www.w3.org/2000/svg}g"
+    ).get("fill") == 'a"b<'
+    ET.fromstring(marching_squares(np.zeros((3, 3)), 0.5).to_svg())  # empty but valid
+    with pytest.raises(ValueError, match="fill_rule"):
+        contours.to_svg(fill_rule="winding")
+    with pytest.raises(ValueError, match="scale"):
+        contours.to_svg(scale=0)
+    with pytest.raises(ValueError, match="precision"):
+        contours.to_svg(precision=-1)
+
+
+def test_path_fills_the_inside():
+    """Rendered with matplotlib, the path covers exactly the inside pixels."""
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import PathPatch
+
+    field = make_smooth_field((30, 36), 11)
+    contours = marching_squares(field, 0.0)
+    assert int((contours.depth % 2).sum()) >= 1  # there is a hole to get right
+    path = contours.to_path()
+    assert path.codes[0] == path.MOVETO and path.codes[-1] == path.CLOSEPOLY
+    assert int((path.codes == path.CLOSEPOLY).sum()) == len(contours)
+    scale = 9  # output pixels per image pixel: odd, so one lands on each centre
+    fig = plt.figure(figsize=(36 * scale / 100, 30 * scale / 100), dpi=100)
+    try:
+        ax = fig.add_axes((0, 0, 1, 1))
+        ax.set_axis_off()
+        ax.set_xlim(-0.5, 35.5)
+        ax.set_ylim(29.5, -0.5)
+        ax.add_patch(PathPatch(path, facecolor="black", edgecolor="none", antialiased=False))
+        fig.canvas.draw()
+        raster = np.asarray(fig.canvas.buffer_rgba())[..., 0]
+    finally:
+        plt.close(fig)
+    centre = scale // 2
+    sampled = raster[centre::scale, centre::scale][:30, :36] < 128
+    # Compare at the pixel centres at least a quarter pixel from every ring
+    # (border centres lie on the rings).
+    rows, cols = np.mgrid[:30, :36]
+    centres = np.column_stack([cols.ravel(), rows.ravel()]).astype(float)
+    distance = distance_to_segments(centres, ring_segments(contours.rings()))
+    clear = (distance > 0.25).reshape(30, 36)
+    assert clear.sum() > 800
+    np.testing.assert_array_equal(sampled[clear], (field > 0)[clear])
+
+
+def test_plot():
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import LineCollection
+    from matplotlib.patches import PathPatch
+
+    image = np.zeros((8, 8))
+    image[:4, :4] = 1
+    fig, ax = plt.subplots()
+    try:
+        patch = marching_squares(image, 0.5).plot(ax, facecolor="tab:orange")
+        assert isinstance(patch, PathPatch) and patch in ax.patches
+        lines = marching_squares(image, 0.5, pad=False).plot(ax, filled=False, color="k")
+        assert isinstance(lines, LineCollection)
+        with pytest.raises(ValueError, match="open chains"):
+            marching_squares(image, 0.5, pad=False).plot(ax)
+    finally:
+        plt.close(fig)
+
+
+@pytest.mark.parametrize("method", ["to_shapely", "to_geojson", "to_svg", "to_path"])
+def test_open_chains_are_refused(method):
+    image = np.zeros((6, 6))
+    image[:3, :3] = 1
+    with pytest.raises(ValueError, match="pad=True"):
+        getattr(marching_squares(image, 0.5, pad=False), method)()
