@@ -944,7 +944,9 @@ def shape_groups(contours):
 
     A hole (negative signed area) belongs to the smallest outer ring
     (positive signed area) that contains it; a shape inside a hole is a
-    shape of its own.  Open chains are left out.
+    shape of its own.  Open chains are left out.  When every ring is closed
+    this is :meth:`Contours.shapes`, the library's hierarchy; with open
+    chains (``pad=False``) the closed rings are tested for containment.
 
     Parameters
     ----------
@@ -967,6 +969,11 @@ def shape_groups(contours):
     >>> shape_groups(marching_squares(ring, 0.5))
     [[0, 1], [2]]
     """
+    closed = np.asarray(contours.closed, dtype=bool)
+    if closed.all() and hasattr(contours, "shapes"):
+        # All rings closed: the library's hierarchy knows the nesting exactly.
+        return [[int(outer), *(int(h) for h in holes)] for outer, holes in contours.shapes()]
+    # With open chains there is no hierarchy: test containment directly.
     vertices, offsets, closed = _ring_arrays(contours)
     areas = _signed_areas(vertices, offsets)
     ring_ids = np.flatnonzero(closed)
