@@ -105,6 +105,18 @@ def _load_ours(rule: str) -> Callable[[], Callable]:
     return load
 
 
+def _load_ours_nesting():
+    module = importlib.import_module("marching_squares")
+    function = module.marching_squares
+
+    def run(image, iso):
+        contours = function(image, iso, saddle="mean")
+        _ = contours.depth  # parents and depth, computed (and cached) on first use
+        return contours
+
+    return run
+
+
 def _count_ours(result):
     return len(result), int(result.vertices.shape[0])
 
@@ -191,6 +203,15 @@ def make_tools(threads: int, blog_max_size: int) -> list[Tool]:
         )
         for rule in SADDLE_RULES
     ]
+    tools.append(
+        Tool(
+            "ours-mean-nesting",
+            'marching_squares(image, iso, saddle="mean"), then .parents and .depth',
+            "ours",
+            _load_ours_nesting,
+            _count_ours,
+        )
+    )
     tools += [
         Tool(
             "skimage",
@@ -476,6 +497,7 @@ TOOL_COLOURS = {
     "ours-join": "#17becf",
     "ours-mean": "#2ca02c",
     "ours-asymptotic": "#bcbd22",
+    "ours-mean-nesting": "#98df8a",
     "skimage": "#9467bd",
     "contourpy-serial-lines": "#8c564b",
     "contourpy-serial-filled": "#e377c2",

@@ -33,6 +33,7 @@ EXPECTED_TOOLS = [
     "ours-join",
     "ours-mean",
     "ours-asymptotic",
+    "ours-mean-nesting",
     "skimage",
     "contourpy-serial-lines",
     "contourpy-serial-filled",
