@@ -82,7 +82,8 @@ def padded_inside(values, iso, invalid=None) -> np.ndarray:
            [0, 0, 0, 0]], dtype=uint8)
     """
     height, width = values.shape
-    inside = np.zeros((height + 2, width + 2), dtype=np.uint8)
+    inside = np.empty((height + 2, width + 2), dtype=np.uint8)
+    inside[0] = inside[-1] = inside[:, 0] = inside[:, -1] = 0  # the padding
     middle = inside[1:-1, 1:-1].view(bool)
     # A float64 scalar makes every dtype compare in float64 (see threshold).
     np.greater(values, np.float64(iso), out=middle)
@@ -128,20 +129,26 @@ def split_at_border(offsets, on_border):
     on_border = np.asarray(on_border, dtype=bool)
     n = on_border.size
     starts, lengths = offsets[:-1], np.diff(offsets)
-    ring = np.repeat(np.arange(lengths.size), lengths)
-    # First border vertex of each ring (its length if there is none).
-    local = np.arange(n) - starts[ring]
+    # The rings that touch the border, and the first border vertex of each.
     border_positions = np.flatnonzero(on_border)  # sorted, so grouped by ring
-    border_rings = ring[border_positions]
+    border_rings = np.searchsorted(offsets, border_positions, side="right") - 1
     is_first = np.diff(border_rings, prepend=-1) != 0
-    first = np.zeros(lengths.size, dtype=np.int64)
-    first[border_rings[is_first]] = local[border_positions[is_first]]
+    touching = border_rings[is_first]
     touches = np.zeros(lengths.size, dtype=bool)
-    touches[border_rings] = True
-    shift = np.where(touches, first + 1, 0)
-    # Rotate: the new position j of ring k holds the old local index
-    # (j + shift_k) mod L_k.
-    rotated = starts[ring] + (local + shift[ring]) % lengths[ring]
+    touches[touching] = True
+    # Rotate those rings (only): the new position j of ring k holds the old
+    # local index (j + shift_k) mod L_k, with shift_k one past the first
+    # border vertex.  The other rings stay as they are.
+    rotated = np.arange(n)
+    if touching.size:
+        ring_start, ring_length = starts[touching], lengths[touching]
+        shift = border_positions[is_first] - ring_start + 1  # 1 <= shift <= L
+        which = np.repeat(np.arange(touching.size), ring_length)
+        ring_start, ring_length = ring_start.take(which), ring_length.take(which)
+        position = np.flatnonzero(np.repeat(touches, lengths))  # = ring_start + j
+        old = position + shift.take(which)  # ring_start + j + shift, then mod L:
+        old -= ring_length * (old >= ring_start + ring_length)
+        rotated[position] = old
     border = on_border[rotated]
     keep = ~border
     is_start = np.zeros(n, dtype=bool)
@@ -151,5 +158,6 @@ def split_at_border(offsets, on_border):
     index = rotated[keep]
     new_starts = np.flatnonzero(chain_start[keep])
     new_offsets = np.append(new_starts, index.size).astype(np.int64)
-    closed = ~touches[ring[rotated[chain_start]]]
-    return index.astype(np.int64), new_offsets, closed
+    chain_ring = np.searchsorted(offsets, np.flatnonzero(chain_start), side="right") - 1
+    closed = ~touches[chain_ring]
+    return index, new_offsets, closed

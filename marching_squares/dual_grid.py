@@ -11,7 +11,14 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["cell_cases", "cases_from_outside", "crossed_cells", "cases_at", "cell_corner_pixels"]
+__all__ = [
+    "cell_cases",
+    "cases_from_outside",
+    "strided_cases",
+    "crossed_cells",
+    "cases_at",
+    "cell_corner_pixels",
+]
 
 
 def cases_from_outside(outside: np.ndarray) -> np.ndarray:
@@ -27,14 +34,68 @@ def cases_from_outside(outside: np.ndarray) -> np.ndarray:
     ndarray of uint8, shape (H - 1, W - 1)
     """
     outside = np.asarray(outside).view(np.uint8) if outside.dtype == bool else outside
-    # Four shifted views, one per corner, OR-ed into one array with a single
-    # reusable temporary: A (lower left) = 1, B = 2, C = 4, D (upper left) = 8.
-    cases = np.left_shift(outside[:-1, :-1], 3)  # D
-    shifted = np.left_shift(outside[:-1, 1:], 2)  # C
-    cases |= shifted
-    np.left_shift(outside[1:, 1:], 1, out=shifted)  # B
-    cases |= shifted
-    cases |= outside[1:, :-1]  # A
+    cases = np.empty((outside.shape[0] - 1, outside.shape[1] - 1), np.uint8)
+    d, c = outside[:-1, :-1], outside[:-1, 1:]
+    a, b = outside[1:, :-1], outside[1:, 1:]
+    return _weigh_corners(d, c, b, a, out=cases)
+
+
+def _weigh_corners(d, c, b, a, out):
+    """Write ``8 d + 4 c + 2 b + a`` of 0/1 uint8 arrays into `out`.
+
+    Horner's scheme, ``((2 d + c) 2 + b) 2 + a``: six passes with no
+    temporary.  Additions, not bit shifts: NumPy vectorizes uint8
+    additions but not uint8 shifts, which are several times slower.
+    """
+    np.add(d, d, out=out)
+    out += c
+    out += out
+    out += b
+    out += out
+    out += a
+    return out
+
+
+def strided_cases(inside: np.ndarray) -> np.ndarray:
+    """Case numbers of all cells, stored with the pixel grid's row stride.
+
+    Parameters
+    ----------
+    inside : ndarray of uint8 or bool, shape (H, W), H, W >= 2
+        1 where a pixel is inside, 0 elsewhere (a padded mask in the kernel).
+
+    Returns
+    -------
+    ndarray of uint8, shape (H - 1, W)
+        ``[r, c]`` is the case number of cell (r, c) for ``c < W - 1``; the
+        last column, where no cell starts, holds 15 (no crossing).  So the
+        flat index of a cell in this array is the flat pixel index of its
+        corner D, as :func:`crossed_cells` numbers cells.
+
+    Notes
+    -----
+    With that layout, the corners of every cell are four flat, contiguous
+    views of the mask, shifted by 0 (D), 1 (C), W (A) and W + 1 (B): each
+    pass is one long vectorized loop instead of one short loop per row.
+    The entries of the last column combine pixels of two rows; they are
+    overwritten with 15.
+
+    Examples
+    --------
+    >>> strided_cases(np.array([[1, 0, 0], [0, 0, 0]], dtype=np.uint8))
+    array([[ 7, 15, 15]], dtype=uint8)
+    """
+    inside = np.ascontiguousarray(inside)
+    inside = inside.view(np.uint8) if inside.dtype == bool else inside
+    height, width = inside.shape
+    cases = np.empty((height - 1, width), dtype=np.uint8)
+    pixels, out = inside.reshape(-1), cases.reshape(-1)
+    n = out.size - 1  # the last entry has no corner B in the mask
+    d, c = pixels[:n], pixels[1 : n + 1]
+    a, b = pixels[width : width + n], pixels[width + 1 : width + 1 + n]
+    real = _weigh_corners(d, c, b, a, out=out[:n])  # inside weights ...
+    np.subtract(np.uint8(15), real, out=real)  # ... complemented: outside weights
+    cases[:, -1] = 15
     return cases
 
 
@@ -55,27 +116,49 @@ def crossed_cells(inside: np.ndarray) -> np.ndarray:
 
     Notes
     -----
-    A cell is crossed when its top side, its bottom side or its left side
-    joins an inside and an outside pixel: if none does, all four corners
-    agree.  That is three XORs of shifted views OR-ed together, written into
-    a buffer with the pixel grid's row stride so that the positions
-    ``flatnonzero`` returns are already pixel indices.  The buffer holds only
-    0 and 1, so it is scanned as a boolean array (NumPy's fastest
-    ``nonzero``).
+    A cell is crossed when it has one, two or three inside corners.  The
+    counts come from two additions of shifted views, pixel plus right
+    neighbour, then that plus the same one row down, computed in place
+    (reading ahead of the position being written needs no temporary) with
+    the pixel grid's row stride, so the positions ``flatnonzero`` returns
+    are pixel indices.  In uint8 arithmetic ``count - 1`` wraps 0 round to
+    255, so ``count - 1 < 3`` picks the crossed cells as a boolean array,
+    NumPy's fastest to scan.  The views are flat and contiguous (one long
+    vectorized loop per pass, not one short loop per row), and the image is
+    taken in bands of rows: one small scratch buffer, reused and kept in the
+    CPU cache, instead of a fresh one the size of the image.
 
     Examples
     --------
     >>> crossed_cells(np.array([[1, 0, 0], [0, 0, 0]], dtype=np.uint8))
     array([0])
     """
+    inside = np.ascontiguousarray(inside)
+    inside = inside.view(np.uint8) if inside.dtype == bool else inside
     height, width = inside.shape
-    across = inside[:, :-1] ^ inside[:, 1:]  # horizontal grid edges crossed
-    crossed = np.empty((height - 1, width), dtype=np.uint8)
-    crossed[:, -1] = 0  # no cell starts in the last column
-    np.bitwise_or(across[:-1], across[1:], out=crossed[:, :-1])  # top or bottom
-    left = np.bitwise_xor(inside[:-1, :-1], inside[1:, :-1], out=across[:-1])  # reuse
-    crossed[:, :-1] |= left  # left side
-    return np.flatnonzero(crossed.view(bool))
+    pixels = inside.reshape(-1)
+    band_rows = max(1, min(_BAND_PIXELS // width, height - 1))  # rows of cells per band
+    count = np.empty((band_rows + 1) * width, dtype=np.uint8)  # one band's scratch
+    pieces = [np.zeros(0, dtype=np.intp)]
+    for top in range(0, height - 1, band_rows):
+        rows = min(band_rows, height - 1 - top)
+        band = pixels[top * width : (top + rows + 1) * width]  # the corners of its cells
+        np.add(band[:-1], band[1:], out=count[: band.size - 1])  # D + C, for every pixel
+        n = rows * width - 1  # the last cell position has no corner B in the band
+        corners = count[:n]
+        np.add(corners, count[width : width + n], out=corners)  # + A + B
+        np.subtract(corners, np.uint8(1), out=corners)
+        np.less(corners, np.uint8(3), out=corners.view(bool))  # 1, 2 or 3 inside corners
+        crossed = count[: n + 1].view(bool).reshape(rows, width)
+        crossed[:, -1] = False  # no cell starts in the last column
+        piece = np.flatnonzero(crossed)
+        piece += top * width
+        pieces.append(piece)
+    return pieces[-1] if len(pieces) == 2 else np.concatenate(pieces)
+
+
+#: Pixels per band of :func:`crossed_cells`.
+_BAND_PIXELS = 1 << 18
 
 
 def cases_at(inside: np.ndarray, cells: np.ndarray) -> np.ndarray:
@@ -92,20 +175,25 @@ def cases_at(inside: np.ndarray, cells: np.ndarray) -> np.ndarray:
     -------
     ndarray of uint8
 
+    Notes
+    -----
+    Four gathers, one per corner, from views of the flat mask shifted by 0,
+    1, W and W + 1 (so no index array is computed).  When many cells are
+    asked for, ``strided_cases(inside).reshape(-1)[cells]`` is cheaper: a
+    few passes over the mask and one gather.
+
     Examples
     --------
     >>> cases_at(np.array([[1, 0], [0, 0]], dtype=np.uint8), np.array([0]))
     array([7], dtype=uint8)
     """
-    flat = inside.reshape(-1)
+    inside = np.ascontiguousarray(inside)
+    pixels = inside.reshape(-1).view(np.uint8)
     width = inside.shape[1]
-    inside_weight = (
-        flat[cells + width]  # A = 1
-        + (flat[cells + width + 1] << 1)  # B = 2
-        + (flat[cells + 1] << 2)  # C = 4
-        + (flat[cells] << 3)  # D = 8
-    )
-    return np.uint8(15) - inside_weight
+    cells = np.asarray(cells, dtype=np.intp)
+    corners = [pixels[shift:].take(cells) for shift in (0, 1, width + 1, width)]  # D C B A
+    cases = _weigh_corners(*corners, out=corners[0])  # inside weights ...
+    return np.subtract(np.uint8(15), cases, out=cases)  # ... complemented: outside weights
 
 
 def cell_cases(inside) -> np.ndarray:

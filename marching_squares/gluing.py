@@ -116,6 +116,7 @@ def glue_rings(successor):
     heads = np.flatnonzero(incoming == 0)  # chain heads (none for pure cycles)
     if heads.size == 0:
         order, offsets = _glue_cycles(successor)
+        order = order.astype(np.int64)
         return order, offsets, np.ones(offsets.size - 1, dtype=bool)
 
     # Graph: real nodes 0..n-1 (one edge each: to their successor, or none),
@@ -163,18 +164,32 @@ def _glue_cycles(successor: np.ndarray, starts=None) -> tuple[np.ndarray, np.nda
         Vertices such that every cycle contains at least one of them (the
         kernel passes one candidate per ring, see Notes).  Default: all.
 
+    Returns
+    -------
+    order : ndarray of int32, shape (N,)
+        The vertices ring after ring; each ring starts at its first vertex
+        in `starts`, and the rings are in the order of those vertices.
+    offsets : ndarray of int64, shape (R + 1,)
+
     Notes
     -----
     The graph is the permutation plus a spine of auxiliary nodes, one per
     start candidate: spine node k points first at candidate k, then at spine
     node k + 1.  Depth-first search from spine node 0 therefore walks each
     cycle completely, from the first candidate on it, before it moves on.
+    It lists spine node k just before it steps down to candidate k, so the
+    rings start exactly where a vertex follows a spine node in its visiting
+    order: the ring boundaries come without a look at the successors.
 
     In marching squares every ring has such a candidate among the edges
     that run from a cell's bottom side to its right side or back: in the
     ring's top row, its leftmost cell cannot be left through the top or the
     left side.  Passing only those (about one edge in seven) keeps the graph
     small.
+
+    The arrays are passed to SciPy as it works on them (int32 indices,
+    float64 weights), so that it converts nothing; the weights, which the
+    traversal never reads, are one value broadcast to every edge.
     """
     n = successor.size
     if starts is None:
@@ -185,23 +200,26 @@ def _glue_cycles(successor: np.ndarray, starts=None) -> tuple[np.ndarray, np.nda
     spine = indices[n:]
     spine[0::2] = starts
     spine[1::2] = np.arange(n + 1, n + m, dtype=np.int32)
-    indptr = np.empty(n + m + 1, dtype=np.int32)
-    indptr[: n + 1] = np.arange(n + 1, dtype=np.int32)
-    indptr[n + 1 :] = np.arange(n + 2, n + 2 * m + 1, 2, dtype=np.int32)
+    indptr = np.arange(n + m + 1, dtype=np.int32)  # one edge per vertex ...
+    indptr[n + 1 :] = np.arange(n + 2, n + 2 * m + 1, 2, dtype=np.int32)  # two per spine node
     indptr[-1] = indices.size
-    graph = csr_matrix((np.ones(indices.size), indices, indptr), shape=(n + m, n + m))
+    weights = np.broadcast_to(np.float64(1.0), indices.shape)
+    graph = csr_matrix((weights, indices, indptr), shape=(n + m, n + m))
     nodes = depth_first_order(graph, n, directed=True, return_predecessors=False)
-    order = nodes[nodes < n]
+    is_vertex = nodes < n
+    order = nodes[is_vertex]
     if order.size != n:
         raise RuntimeError("ring traversal failed: a ring has no start candidate")
-    # A new ring starts wherever the next vertex is not the successor.
-    breaks = np.flatnonzero(successor[order[:-1]] != order[1:]) + 1
-    offsets = np.empty(breaks.size + 2, dtype=np.int64)
-    offsets[0], offsets[1:-1], offsets[-1] = 0, breaks, n
+    # A ring starts at each vertex listed right after spine node k; before
+    # it come spine nodes 0..k, so it sits k + 1 places earlier in `order`.
+    after_spine = np.flatnonzero(is_vertex[1:] > is_vertex[:-1]) + 1
+    offsets = np.empty(after_spine.size + 1, dtype=np.int64)
+    np.subtract(after_spine, nodes[after_spine - 1] - (n - 1), out=offsets[:-1])
+    offsets[-1] = n
     # Invariant: every ring closes on itself (R checks, cheap).
     if np.any(successor[order[offsets[1:] - 1]] != order[offsets[:-1]]):
         raise RuntimeError("ring traversal failed: a ring does not close on itself")
-    return order.astype(np.int64), offsets
+    return order, offsets
 
 
 def link_cell_edges(edge_cell, cells, to_side, from_side, width):
@@ -221,7 +239,7 @@ def link_cell_edges(edge_cell, cells, to_side, from_side, width):
         saddle cells.
     cells : ndarray of int64, shape (K,)
         The crossed cells, sorted.
-    to_side, from_side : ndarray of int8, shape (E,)
+    to_side, from_side : ndarray of int, shape (E,)
         Where each edge ends and starts.
     width : int
         Row length of the padded pixel grid.
@@ -234,29 +252,114 @@ def link_cell_edges(edge_cell, cells, to_side, from_side, width):
     -----
     The neighbouring cell's position in `cells` comes from a dense rank table
     when many cells are crossed, and from a binary search when few are (the
-    table would cost more to fill than the search).
+    table would cost more to fill than the search).  The few edges that
+    enter a saddle cell's second edge are found from the saddle side: the
+    edge before a slot-1 edge lies in the neighbouring cell across the side
+    where that edge starts.
+
+    Examples
+    --------
+    >>> cells = np.array([0, 1, 3, 4])  # around the one inside pixel of a padded 3 x 3 grid
+    >>> link_cell_edges(cells, cells, np.array([1, 0, 2, 3]), np.array([0, 3, 1, 2]), 3)
+    array([1, 3, 0, 2])
+    """
+    edge_cell = np.asarray(edge_cell, dtype=np.int64)
+    cells = np.asarray(cells, dtype=np.int64)
+    to_side = np.asarray(to_side, dtype=np.intp)
+    step = _side_steps(width)
+    neighbour = step.take(to_side)
+    neighbour += edge_cell
+    rank_of = _rank_lookup(cells, edge_cell.size)
+    successor = rank_of(neighbour)
+    n_cells = cells.size
+    _enter_second_edges(
+        successor, rank_of, edge_cell[n_cells:], np.asarray(from_side)[n_cells:],
+        to_side.take, n_cells, step,
+    )
+    return successor.astype(np.int64)
+
+
+def _side_steps(width) -> np.ndarray:
+    """Flat index steps to the neighbouring cell across each side (B, R, T, L)."""
+    return np.array([width, 1, -width, -1], dtype=np.intp)
+
+
+def _rank_lookup(cells: np.ndarray, n_edges: int):
+    """A function giving the position in the sorted `cells` of crossed cells.
+
+    A dense int32 rank table when many cells are crossed (half the memory of
+    int64 to touch), a binary search when few are (the table would cost
+    more to fill than the search) or the ranks would not fit in int32.
+    """
+    total = int(cells[-1]) + 1
+    if cells.size * 16 < total or n_edges >= 2**31:
+        return lambda cell: np.searchsorted(cells, cell)
+    rank = np.empty(total, dtype=np.int32)
+    rank[cells] = np.arange(cells.size, dtype=np.int32)
+    return rank.take
+
+
+def _enter_second_edges(successor, rank_of, saddle_cell, second_from, slot0_to, n_cells, step):
+    """Point the edges that enter a saddle cell's slot-1 edge at it, in place.
+
+    Saddle cells have a second edge (slot 1, edge K + s), and
+    `successor` points every edge at slot 0 of the next cell.  The edge
+    before slot-1 edge K + s lies in the neighbour across the side where
+    K + s starts, and ends on the shared side: it is that neighbour's slot-0
+    edge, or its slot-1 edge if the neighbour is a saddle whose slot 0 ends
+    elsewhere.  This costs O(saddles).
+
+    `saddle_cell` and `second_from` are the cells and start sides of the
+    slot-1 edges, ``slot0_to(ranks)`` the end sides of the slot-0 edges of
+    those cells.
+    """
+    n_saddles = saddle_cell.size
+    if n_saddles == 0:
+        return
+    start = np.asarray(second_from, dtype=np.intp)
+    before = rank_of(saddle_cell + step.take(start))
+    saddle_rank = rank_of(saddle_cell)  # sorted, like the saddle cells
+    s = np.minimum(np.searchsorted(saddle_rank, before), n_saddles - 1)
+    shared = (start + 2) & 3  # the side opposite to where K + s starts
+    second = (saddle_rank[s] == before) & (slot0_to(before) != shared)
+    predecessor = np.where(second, n_cells + s, before)
+    successor[predecessor] = np.arange(n_cells, n_cells + n_saddles)
+
+
+def _link_edge_codes(code, cells, width, edge_tables):
+    """:func:`link_cell_edges` for edges packed as ``cell * 64 + entry``.
+
+    This is the kernel's version: `code` holds each edge's cell and its
+    index into the 64-entry `edge_tables` of
+    :func:`marching_squares.case_table.edge_lookup`; `width` is the padded
+    row length.  The edges are taken in blocks that fit the CPU cache, and
+    the result is int32 when the ranks fit (what the graph traversal takes).
     """
     n_cells = cells.size
-    # bottom, right, top, left
-    step = np.array([width, 1, -width, -1], dtype=np.int64)
-    neighbour = edge_cell + step.take(to_side)
-    total = int(cells[-1]) + 1
-    if n_cells * 16 < total:
-        successor = np.searchsorted(cells, neighbour)
-    else:
-        rank = np.empty(total, dtype=np.int32)  # int32: half the memory to touch
-        rank[cells] = np.arange(n_cells, dtype=np.int32)
-        successor = rank.take(neighbour).astype(np.int64)
-    n_saddles = edge_cell.size - n_cells
-    if n_saddles:
-        # Saddle cells have a second edge; the one to enter is the one that
-        # starts on the side opposite to where we leave.
-        saddle_rank = np.full(n_cells, -1, dtype=np.int64)
-        saddle_cells = np.searchsorted(cells, edge_cell[n_cells:])
-        saddle_rank[saddle_cells] = np.arange(n_saddles)
-        into_saddle = np.flatnonzero(saddle_rank.take(successor) >= 0)
-        target = successor[into_saddle]
-        entry = (to_side[into_saddle] + 2) & 3  # the opposite side
-        second = from_side[target] != entry
-        successor[into_saddle[second]] = n_cells + saddle_rank[target[second]]
+    to_side, from_side = edge_tables["to_side"], edge_tables["from_side"]
+    step = _side_steps(width)
+    # The step across the side where each table entry ends (0: no edge).
+    to_step = np.where(to_side >= 0, step.take(np.maximum(to_side, 0)), 0)
+    rank_of = _rank_lookup(cells, code.size)
+    successor = np.empty(code.size, dtype=np.int32 if code.size < 2**31 else np.int64)
+    for block in _blocks(code.size):
+        neighbour = code[block] >> 6  # the cell ...
+        neighbour += to_step.take(code[block] & 63)  # ... across the end side
+        successor[block] = rank_of(neighbour)
+    second = code[n_cells:]
+    _enter_second_edges(
+        successor, rank_of, second >> 6, from_side.take(second & 63),
+        lambda ranks: to_side.take(code[ranks] & 63), n_cells, step,
+    )
     return successor
+
+
+#: Edges are processed in blocks of this many, so that the temporaries of a
+#: block stay in the CPU cache instead of streaming full-size arrays
+#: through memory (a loop over blocks, not over edges).
+_BLOCK_SIZE = 1 << 13
+
+
+def _blocks(n: int):
+    """Slices that cover ``range(n)`` in blocks of ``_BLOCK_SIZE``."""
+    return (slice(start, min(start + _BLOCK_SIZE, n)) for start in range(0, n, _BLOCK_SIZE))

@@ -54,11 +54,23 @@ def edge_fraction(value_out, value_in, iso, *, interpolate: bool = True) -> np.n
     """
     value_out = np.asarray(value_out, dtype=np.float64)
     value_in = np.asarray(value_in, dtype=np.float64)
+    with np.errstate(**_QUIET):
+        return _edge_fraction(value_out, value_in, iso, interpolate)
+
+
+#: The floating point errors that :func:`_edge_fraction` expects and handles.
+_QUIET = {"invalid": "ignore", "divide": "ignore", "over": "ignore"}
+
+
+def _edge_fraction(value_out, value_in, iso, interpolate):
+    """:func:`edge_fraction` for float64 arrays, under ``np.errstate(**_QUIET)``.
+
+    The kernel calls it block after block inside one ``errstate``.
+    """
     if not interpolate:
         return np.where(np.isnan(value_out), 1.0, 0.5)
-    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        t = np.subtract(iso, value_out)
-        t /= value_in - value_out
+    t = np.subtract(iso, value_out)
+    t /= value_in - value_out
     # With value_out <= iso < value_in the result is finite or NaN (never
     # inf), and finite values lie in [0, 1]: one sum detects any NaN.
     if np.isnan(np.add.reduce(t)):

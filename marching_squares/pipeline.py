@@ -2,17 +2,19 @@
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from . import case_table
 from ._options import SaddleRule, as_option
 from ._validation import as_image, as_iso
 from .border import padded_inside, split_at_border
-from .case_table import BOTTOM, RIGHT
+from .case_table import BOTTOM, RIGHT, SADDLE_CASES
 from .contours import Contours
-from .dual_grid import cases_at, cell_cases, crossed_cells
-from .gluing import _glue_cycles, link_cell_edges
-from .interpolation import edge_fraction
+from .dual_grid import cases_at, cell_cases, crossed_cells, strided_cases
+from .gluing import _blocks, _glue_cycles, _link_edge_codes
+from .interpolation import _QUIET, _edge_fraction
 from .saddles import resolve_saddles
 
 __all__ = ["marching_squares", "traced_marching_squares", "STEPS"]
@@ -24,6 +26,13 @@ _EDGES = case_table.edge_lookup()
 _RING_SEED = ((_EDGES["from_side"] == BOTTOM) & (_EDGES["to_side"] == RIGHT)) | (
     (_EDGES["from_side"] == RIGHT) & (_EDGES["to_side"] == BOTTOM)
 )
+#: The non-saddle cases whose (only) edge is a ring seed: 2 and 13.  (No
+#: saddle's slot-1 edge, an odd table entry, is a seed.)
+_SEED_CASES = tuple(
+    case for case in range(16) if case not in SADDLE_CASES and _RING_SEED[4 * case]
+)
+if _RING_SEED[1::2].any():  # pragma: no cover - the table is fixed data
+    raise AssertionError("a slot-1 edge is a ring seed: _ring_seeds misses it")
 
 
 #: The steps of the pipeline, in order; :func:`traced_marching_squares`
@@ -31,16 +40,16 @@ _RING_SEED = ((_EDGES["from_side"] == BOTTOM) & (_EDGES["to_side"] == RIGHT)) | 
 STEPS = (
     "check input",  # as_image, as_iso, the saddle rule
     "threshold",  # padded_inside: values > iso into a padded mask
-    "crossed cells",  # crossed_cells: cells whose corners disagree
-    "cases",  # cases_at: case numbers of the crossed cells
+    "crossed cells",  # crossed_cells: cells with one to three inside corners
+    "cases",  # cases_at (or strided_cases): case numbers of the crossed cells
     "saddles",  # resolve_saddles on cases 5 and 10
-    "case table",  # oriented edges of every crossed cell
-    "link edges",  # link_cell_edges: the successor of every edge
-    "glue rings",  # the cycles of the successor array
-    "interpolation",  # edge_fraction and the vertex coordinates
+    "case table",  # every edge as one code: its cell and its table entry
+    "link edges",  # the successor of every edge (link_cell_edges)
+    "glue rings",  # the cycles of the successor array, in ring order
+    "interpolation",  # edge_fraction and the vertex coordinates, in ring order
     "border",  # pad=False: cut the rings open at the border
     "clean up",  # merge coincident vertices, drop collapsed rings
-    "ring order",  # gather the vertices ring after ring, build Contours
+    "ring order",  # build Contours (the vertices are in ring order already)
 )
 
 
@@ -180,13 +189,16 @@ def traced_marching_squares(
     on_step("crossed cells")
     if cells.size == 0:
         return Contours.empty(values.shape, iso, rule.value, cases=lazy_cases)
-    kase = cases_at(inside, cells)
+    if cells.size * 10 > inside.size:  # many: the cases of all cells, then one gather
+        kase = strided_cases(inside).reshape(-1).take(cells)
+    else:  # few: gather the four corners of each
+        kase = cases_at(inside, cells)
     on_step("cases")
 
     # Saddles: decide cases 5 and 10 from the corner values.  Saddle cells
     # never touch the padding, so all four corners are real pixels.
     saddle_at = np.flatnonzero((kase == 5) | (kase == 10))
-    joined = np.zeros(cells.size, dtype=np.uint8)
+    joined = np.zeros(saddle_at.size, dtype=np.uint8)
     if saddle_at.size:
         row, col = np.divmod(cells[saddle_at], padded_width)
         corner_d = (row - 1) * width + (col - 1)  # unpadded flat index of D
@@ -197,67 +209,238 @@ def traced_marching_squares(
             if invalid is not None:
                 vals[invalid.reshape(-1)[flat]] = np.nan
             corner_values.append(vals)
-        joined[saddle_at] = resolve_saddles(kase[saddle_at], *corner_values, iso, rule)
+        joined[:] = resolve_saddles(kase[saddle_at], *corner_values, iso, rule)
     on_step("saddles")
 
     # Step 3: oriented edges from the case table.  Edge e is slot 0 of
-    # crossed cell e, and edge K + s is slot 1 of saddle cell s.
-    slot0 = (kase * np.uint8(2) + joined) * np.uint8(2)
-    entry = np.concatenate([slot0, slot0[saddle_at] + np.uint8(1)])  # table index
-    edge_cell = np.concatenate([cells, cells[saddle_at]])
-    from_side = _EDGES["from_side"].take(entry)
-    to_side = _EDGES["to_side"].take(entry)
+    # crossed cell e, and edge K + s is slot 1 of saddle cell s.  Each edge
+    # is one int64 code, cell * 64 + entry: its cell (the padded flat index
+    # of corner D) and its index (2 * case + joined) * 2 + slot into the
+    # 64-entry edge tables.
+    n_cells = cells.size
+    code = np.empty(n_cells + saddle_at.size, dtype=np.int64)
+    slot0 = np.multiply(cells, 64, out=code[:n_cells])
+    slot0 += kase * np.uint8(4)
+    slot0[saddle_at] += 2 * joined
+    code[n_cells:] = slot0[saddle_at] + 1
     on_step("case table")
 
     # Step 3b and 5: link every edge to the next one and glue the rings.
-    successor = link_cell_edges(edge_cell, cells, to_side, from_side, padded_width)
+    successor = _link_edge_codes(code, cells, padded_width, _EDGES)
     on_step("link edges")
-    order, offsets = _glue_cycles(successor, np.flatnonzero(_RING_SEED.take(entry)))
+    order, offsets = _glue_cycles(successor, _ring_seeds(kase, code, saddle_at))
+    del successor
     on_step("glue rings")
 
-    # Step 4: the vertex of each edge lies on the grid edge it starts from,
-    # between that side's outside corner and its inside corner.
-    out_row, out_col = np.divmod(edge_cell, padded_width)
-    out_row += _EDGES["out_row"].take(entry) - 1  # unpadded from here on
-    out_col += _EDGES["out_col"].take(entry) - 1
-    step_row = _EDGES["in_drow"].take(entry)
-    step_col = _EDGES["in_dcol"].take(entry)
-    on_padding = ~((out_row.view(np.uint64) < height) & (out_col.view(np.uint64) < width))
-    flat_out = out_row * width + out_col
-    flat_in = flat_out + step_col + step_row * np.int64(width)
-    border = np.flatnonzero(on_padding)
-    flat_out[border] = flat_in[border]
-    value_in = flat_values.take(flat_in).astype(np.float64, copy=False)
-    value_out = flat_values.take(flat_out).astype(np.float64, copy=False)
-    value_out[border] = np.nan  # padding: the vertex goes on the valid pixel
-    if invalid is not None:
-        value_out[invalid.reshape(-1)[flat_out]] = np.nan
-    t = edge_fraction(value_out, value_in, iso, interpolate=interpolate)
-    x = t * step_col
-    x += out_col
-    y = t * step_row
-    y += out_row
+    # Step 4, in ring order: the vertex of each edge lies on the grid edge
+    # it starts from, between that side's outside corner and its inside
+    # corner.  Placed vertex after vertex along the rings, the vertices need
+    # no gather into ring order at the end.
+    vertices, near_centre, on_padding = _place_vertices(
+        code, order, flat_values, invalid, iso, interpolate, width, height
+    )
     on_step("interpolation")
 
     # Border: with pad=False the rings are cut open where they follow padding.
     if pad:
         closed = np.ones(offsets.size - 1, dtype=bool)
     else:
-        index, offsets, closed = split_at_border(offsets, on_padding[order])
-        order = order[index]
+        index, offsets, closed = split_at_border(offsets, on_padding)
+        vertices = vertices.take(index, axis=0)
+        near_centre, order = near_centre.take(index), order.take(index)
     on_step("border")
 
-    order, offsets, closed = _clean_rings(x, y, t, order, offsets, closed, width, height)
+    kept, offsets, closed = _clean_rings(vertices, near_centre, offsets, closed, width, height)
+    if kept is not None:
+        vertices = _compact(vertices, kept)
     on_step("clean up")
-    vertices = np.empty((order.size, 2))
-    x.take(order, out=vertices[:, 0])
-    y.take(order, out=vertices[:, 1])
+
+    # The vertices are already in ring order: wrap them up.
+    pixels = _LazyPixels(code, order, kept, width, height)
     result = Contours._from_kernel(
-        vertices, offsets, closed, _LazyPixels(flat_in, flat_out, order), lazy_cases,
-        iso, values.shape, rule.value,
+        vertices, offsets, closed, pixels, lazy_cases, iso, values.shape, rule.value
     )
     on_step("ring order")
     return result
+
+
+def _ring_seeds(kase, code, saddle_at) -> np.ndarray:
+    """The edges that may start a ring (see ``_RING_SEED``), in increasing order.
+
+    They are all slot-0 edges: those of the non-saddle cases whose edge is a
+    seed, and of the saddle cells whose slot-0 edge is one.
+    """
+    seed = np.zeros(kase.size, dtype=bool)
+    for case in _SEED_CASES:
+        seed |= kase == case
+    seed[saddle_at] = _RING_SEED.take(code[saddle_at] & 63)
+    return np.flatnonzero(seed)
+
+
+def _place_vertices(code, order, flat_values, invalid, iso, interpolate, width, height):
+    """Step 4: the vertex of every edge, in ring order.
+
+    Parameters
+    ----------
+    code : ndarray of int64, shape (E,)
+        The edges as ``cell * 64 + entry`` (see step 3 of the kernel).
+    order : ndarray of int, shape (N,)
+        The edges ring after ring.
+    flat_values : ndarray, shape (H * W,)
+        The image.
+    invalid : ndarray of bool, shape (H, W), or None
+        Missing pixels.
+    iso, interpolate : float, bool
+        As for :func:`marching_squares`.
+    width, height : int
+        The image shape.
+
+    Returns
+    -------
+    vertices : ndarray of float64, shape (N, 2)
+        (x, y) of each vertex.
+    near_centre : ndarray of bool, shape (N,)
+        Where the vertex may lie on a pixel centre (see :func:`_clean_rings`).
+    on_padding : ndarray of bool, shape (N,)
+        Where the vertex's outside pixel is padding.
+
+    Notes
+    -----
+    The edges are taken in blocks of ring positions that fit the CPU cache:
+    each block's temporaries stay there instead of streaming full-size
+    arrays through memory, and only the three results are full size.
+    """
+    n_vertices = order.size
+    vertices = np.empty((n_vertices, 2))
+    near_centre = np.empty(n_vertices, dtype=bool)
+    on_padding = np.empty(n_vertices, dtype=bool)
+    tables = _vertex_tables(width)
+    tolerance = _CENTRE_TOLERANCE * (max(width, height) + 1)
+    with np.errstate(**_QUIET):  # the NaN and inf that _edge_fraction handles
+        for block in _blocks(n_vertices):
+            edges = order[block].astype(np.intp)  # NumPy's take converts other indices slowly
+            padding = on_padding[block]
+            flat_out, flat_in, row, col, entry = _edge_pixels(
+                code.take(edges), tables, width, height, padding
+            )
+            value_in = flat_values.take(flat_in).astype(np.float64, copy=False)
+            value_out = flat_values.take(flat_out).astype(np.float64, copy=False)
+            if padding.any():
+                value_out[padding] = np.nan  # padding: the vertex goes on the valid pixel
+            if invalid is not None:
+                value_out[invalid.reshape(-1)[flat_out]] = np.nan
+            t = _edge_fraction(value_out, value_in, iso, interpolate)
+            x, y = vertices[block, 0], vertices[block, 1]
+            np.multiply(t, tables["in_dcol"].take(entry), out=x)
+            x += col
+            np.multiply(t, tables["in_drow"].take(entry), out=y)
+            y += row
+            _near_pixel_centre(t, tolerance, out=near_centre[block])
+    return vertices, near_centre, on_padding
+
+
+@functools.lru_cache(maxsize=16)
+def _vertex_tables(width: int) -> dict[str, np.ndarray]:
+    """The 64-entry edge tables of step 4, for an image of this width.
+
+    ``out_offset`` is the padded flat offset from corner D to the outside
+    corner of the edge's starting side, less one padded row; ``in_step`` is
+    the unpadded flat step from there to the inside corner, ``in_drow`` and
+    ``in_dcol`` that step as float64 row and column offsets (-1, 0 or 1).
+    Cached per width: the tables are read only.
+    """
+    padded_width = np.intp(width + 2)
+    tables = {
+        "out_offset": (_EDGES["out_row"] - 1) * padded_width + _EDGES["out_col"],
+        "in_step": _EDGES["in_drow"] * np.intp(width) + _EDGES["in_dcol"],
+        "in_drow": _EDGES["in_drow"].astype(np.float64),
+        "in_dcol": _EDGES["in_dcol"].astype(np.float64),
+    }
+    for table in tables.values():
+        table.flags.writeable = False
+    return tables
+
+
+def _edge_pixels(code, tables, width, height, on_padding):
+    """The two pixels of the grid edge on which each edge's vertex lies.
+
+    Parameters
+    ----------
+    code : ndarray of int64
+        Edges as ``cell * 64 + entry`` (see the kernel's step 3).
+    tables : dict
+        From :func:`_vertex_tables`.
+    width, height : int
+        The image shape.
+    on_padding : ndarray of bool, like `code`
+        Filled with True where the outside pixel is padding.
+
+    Returns
+    -------
+    flat_out, flat_in : ndarray of int64
+        Unpadded flat indices of the outside and the inside pixel; where the
+        outside pixel is padding, `flat_out` is the inside pixel too.
+    row, col : ndarray of int64
+        Row and column of the outside pixel (-1 or H, W on the padding).
+    entry : ndarray of int64
+        The table entries.
+    """
+    entry = code & 63
+    padded_width = width + 2
+    # The outside corner's padded flat index, less one padded row: floor
+    # division then gives its unpadded row directly (its column is >= 0).
+    pixel = code >> 6
+    pixel += tables["out_offset"].take(entry)
+    row = pixel // padded_width
+    col = np.multiply(row, -padded_width)
+    col += pixel
+    col -= 1
+    np.greater_equal(row.view(np.uint64), height, out=on_padding)
+    on_padding |= col.view(np.uint64) >= width
+    flat_out = np.multiply(row, width, out=pixel)
+    flat_out += col
+    flat_in = tables["in_step"].take(entry)
+    flat_in += flat_out
+    if on_padding.any():
+        np.copyto(flat_out, flat_in, where=on_padding)
+    return flat_out, flat_in, row, col, entry
+
+
+def _near_pixel_centre(t, tolerance, out):
+    """Where t is 0 or 1, or so close to it that the vertex may be on a pixel centre.
+
+    `tolerance` is ``_CENTRE_TOLERANCE * (max(width, height) + 1)``: a
+    coordinate that large absorbs a t that small.
+    """
+    np.less_equal(t, tolerance, out=out)
+    out |= t >= 1.0 - tolerance
+    return out
+
+
+_CENTRE_TOLERANCE = 4 * np.finfo(np.float64).eps
+
+
+def _compact(array, blocks):
+    """Keep the ``array[a:b]`` of the kept blocks, moved down in place.
+
+    Returns the front part of `array` (a view) that now holds them; `array`
+    itself is made read-only, so that the result cannot be written through
+    its base.  Few blocks are moved slice by slice (removed vertices are
+    usually a handful, so this beats copying everything); many are gathered
+    with one mask.
+    """
+    starts, stops = blocks
+    if starts.size > 64:
+        return _take_intervals(array, blocks)
+    line = array.reshape(-1)  # one dimension: NumPy then copies overlapping
+    row = line.size // len(array)  # data correctly without a temporary
+    size = 0
+    for start, stop in zip(starts.tolist(), stops.tolist(), strict=True):
+        if start != size:
+            line[size * row : (size + stop - start) * row] = line[start * row : stop * row]
+        size += stop - start
+    array.flags.writeable = False
+    return array[:size]
 
 
 class _LazyCases:
@@ -271,25 +454,39 @@ class _LazyCases:
 
 
 class _LazyPixels:
-    """Builds ``vertex_pixels`` from the two flat pixel indices on demand."""
+    """Builds ``vertex_pixels`` on demand, from the edge codes in ring order.
 
-    def __init__(self, flat_in, flat_out, order):
-        self.flat_in, self.flat_out, self.order = flat_in, flat_out, order
+    `kept` are the blocks of ring positions that the clean-up kept (None:
+    all of them).
+    """
+
+    def __init__(self, code, order, kept, width, height):
+        self.code, self.order, self.kept = code, order, kept
+        self.width, self.height = width, height
 
     def __call__(self):
-        flat_in, flat_out = self.flat_in[self.order], self.flat_out[self.order]
+        tables = _vertex_tables(self.width)
         pixels = np.empty((self.order.size, 2), dtype=np.int64)
-        np.minimum(flat_in, flat_out, out=pixels[:, 0])
-        np.maximum(flat_in, flat_out, out=pixels[:, 1])
-        return pixels
+        for block in _blocks(self.order.size):
+            edges = self.order[block].astype(np.intp)
+            on_padding = np.empty(edges.size, dtype=bool)
+            flat_out, flat_in, *_ = _edge_pixels(
+                self.code.take(edges), tables, self.width, self.height, on_padding
+            )
+            np.minimum(flat_in, flat_out, out=pixels[block, 0])
+            np.maximum(flat_in, flat_out, out=pixels[block, 1])
+        return pixels if self.kept is None else _compact(pixels, self.kept)
 
 
-def _clean_rings(x, y, t, order, offsets, closed, width, height):
+def _clean_rings(vertices, near_centre, offsets, closed, width, height):
     """Merge consecutive coincident vertices and drop collapsed rings.
 
-    Parameters are the vertex coordinates `x`, `y` and crossing fractions
-    `t` per edge, and `order`, the edges ring after ring.  Returns the new
-    `order`, `offsets` and `closed`.
+    Parameters are the vertices ring after ring, (N, 2) as (x, y), where
+    their crossing fraction t is near 0 or 1 (`near_centre`, see
+    :func:`_near_pixel_centre`), and the rings' `offsets` and `closed`.
+    Returns ``(kept, offsets, closed)``: `kept` is None when every vertex
+    stays, else the kept positions as ``(starts, stops)`` blocks (see
+    :func:`_take_intervals`); then the new `offsets` and `closed`.
 
     Two vertices can only coincide on a pixel centre (values equal to iso,
     border closure, missing pixels): distinct grid edges have disjoint
@@ -298,27 +495,24 @@ def _clean_rings(x, y, t, order, offsets, closed, width, height):
     each is identified by its pixel.  Closed rings need three distinct
     vertices, open chains two.
     """
-    n = order.size
+    n = near_centre.size
     if n == 0:
-        return order, offsets, closed
+        return None, offsets, closed
     # A vertex is on a pixel centre when t is 0 or 1, or so close to it that
     # the coordinate rounds to an integer.
-    tolerance = 4 * np.finfo(np.float64).eps * (max(width, height) + 1)
-    near = (t <= tolerance) | (t >= 1.0 - tolerance)
-    if not near.any():
-        return order, offsets, closed
-    near_index = np.flatnonzero(near)
-    exact = (x[near_index] == np.rint(x[near_index])) & (y[near_index] == np.rint(y[near_index]))
-    on_centre_edge = np.zeros(t.size, dtype=bool)
-    on_centre_edge[near_index[exact]] = True
-    on_centre = on_centre_edge[order]
-    candidates = np.flatnonzero(on_centre)
+    near_index = np.flatnonzero(near_centre)
+    if near_index.size == 0:
+        return None, offsets, closed
+    near_xy = vertices[near_index]
+    candidates = near_index[np.all(near_xy == np.rint(near_xy), axis=1)]
     if candidates.size == 0:
-        return order, offsets, closed
+        return None, offsets, closed
+    on_centre = np.zeros(n, dtype=bool)
+    on_centre[candidates] = True
 
     def centre_pixel(position):
-        edge = order[position]
-        return np.rint(y[edge]).astype(np.int64) * width + np.rint(x[edge]).astype(np.int64)
+        xy = np.rint(vertices[position]).astype(np.int64)
+        return xy[:, 1] * width + xy[:, 0]
 
     lengths = np.diff(offsets)
     ring = np.searchsorted(offsets, candidates, side="right") - 1
@@ -355,7 +549,7 @@ def _clean_rings(x, y, t, order, offsets, closed, width, height):
         distinct = off_centre + np.bincount(key // stride, minlength=lengths.size)
         alive &= distinct >= need
     if not duplicate.any() and alive.all():
-        return order, offsets, closed
+        return None, offsets, closed
 
     # Removed: the duplicates, and every vertex of a collapsed ring.  Their
     # number is usually tiny, so the kept vertices are copied as blocks.
@@ -371,7 +565,7 @@ def _clean_rings(x, y, t, order, offsets, closed, width, height):
     stops = np.concatenate([candidates[duplicate] + 1, offsets[dead + 1]])
     by_start = np.argsort(starts, kind="stable")
     kept = _complement_intervals(starts[by_start], stops[by_start], n)
-    return _take_intervals(order, kept), new_offsets, closed[alive]
+    return kept, new_offsets, closed[alive]
 
 
 def _before_trailing_run(dropped, last):
@@ -398,17 +592,8 @@ def _complement_intervals(starts, stops, n):
 
 
 def _take_intervals(array, blocks):
-    """Concatenate ``array[a:b]`` for the kept blocks.
-
-    Few blocks are copied slice by slice (cheaper than a full boolean mask);
-    many are gathered with one mask.
-    """
+    """Concatenate ``array[a:b]`` for the kept blocks, gathered with one mask."""
     starts, stops = blocks
-    if starts.size == 0:
-        return array[:0]
-    if starts.size <= 64:
-        pieces = zip(starts.tolist(), stops.tolist(), strict=True)
-        return np.concatenate([array[a:b] for a, b in pieces])
     mask = np.zeros(len(array) + 1, dtype=np.int8)
     np.add.at(mask, starts, 1)
     np.add.at(mask, stops, -1)
