@@ -51,11 +51,16 @@ def edge_fraction(value_out, value_in, iso, *, interpolate: bool = True) -> np.n
     --------
     >>> edge_fraction([1.0, 1.0, float("nan")], [3.0, 2.0, 3.0], 1.5)
     array([0.25, 0.5 , 1.  ])
+    >>> float(edge_fraction(float("nan"), 2.0, 1.5))
+    1.0
     """
-    value_out = np.asarray(value_out, dtype=np.float64)
-    value_in = np.asarray(value_in, dtype=np.float64)
-    with np.errstate(**_QUIET):
-        return _edge_fraction(value_out, value_in, iso, interpolate)
+    value_out, value_in = np.broadcast_arrays(
+        np.asarray(value_out, dtype=np.float64), np.asarray(value_in, dtype=np.float64)
+    )
+    shape = value_out.shape
+    with np.errstate(**_QUIET):  # 1-D inside, so scalars work too
+        t = _edge_fraction(value_out.reshape(-1), value_in.reshape(-1), iso, interpolate)
+    return t.reshape(shape)
 
 
 #: The floating point errors that :func:`_edge_fraction` expects and handles.

@@ -541,3 +541,12 @@ def test_resolve_saddles_errors():
     with pytest.raises(ValueError, match="5 and 10"):
         saddles.resolve_saddles([5, 6], [0, 0], [1, 1], [0, 0], [1, 1], 0.5)
     assert saddles.SADDLE_RULES == ("separate", "join", "mean", "asymptotic")
+
+
+def test_edge_fraction_takes_scalars_and_keeps_shapes():
+    from marching_squares.interpolation import edge_fraction
+
+    assert float(edge_fraction(np.nan, 2.0, 1.5)) == 1.0  # a non-finite scalar case
+    assert float(edge_fraction(1.0, 3.0, 1.5)) == 0.25
+    grid = edge_fraction(np.full((2, 3), 1.0), 3.0, 1.5)
+    assert grid.shape == (2, 3) and np.all(grid == 0.25)
