@@ -9,8 +9,17 @@ this file: with ``tests/browser/conftest.py`` also present, the module name
 
 from __future__ import annotations
 
+import os
+
 import pytest
 from geometry import make_smooth_field
+from hypothesis import settings
+
+# In CI the property tests draw the same examples every run, so a pass or a
+# failure there is reproducible; on a developer's machine they explore anew.
+settings.register_profile("ci", derandomize=True, print_blob=True)
+if os.environ.get("CI"):
+    settings.load_profile("ci")
 
 
 @pytest.fixture
