@@ -929,16 +929,6 @@ def _ring_arrays(contours):
     return vertices, offsets, closed
 
 
-def _signed_areas(vertices, offsets):
-    areas = np.zeros(len(offsets) - 1)
-    for k in range(len(areas)):
-        ring = vertices[offsets[k] : offsets[k + 1]]
-        if len(ring) >= 3:
-            x, y = ring[:, 0], ring[:, 1]
-            areas[k] = 0.5 * np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y)
-    return areas
-
-
 def shape_groups(contours):
     """Group the closed rings into shapes: an outer ring with its holes.
 
@@ -975,7 +965,7 @@ def shape_groups(contours):
         return [[int(outer), *(int(h) for h in holes)] for outer, holes in contours.shapes()]
     # With open chains there is no hierarchy: test containment directly.
     vertices, offsets, closed = _ring_arrays(contours)
-    areas = _signed_areas(vertices, offsets)
+    areas = np.asarray(contours.signed_areas())
     ring_ids = np.flatnonzero(closed)
     outers = [k for k in ring_ids if areas[k] > 0]
     holes = [k for k in ring_ids if areas[k] < 0]
