@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import numbers
+import operator
 
 import numpy as np
 
-__all__ = ["as_image", "as_iso"]
+__all__ = ["as_image", "as_iso", "check_shape", "positive_finite", "nonnegative_finite"]
 
 
 def as_image(image) -> tuple[np.ndarray, np.ndarray | None]:
@@ -93,3 +94,104 @@ def as_iso(iso) -> float:
     if np.isnan(value):
         raise ValueError("iso must not be NaN: no pixel is above NaN, so no contour exists")
     return value
+
+
+def check_shape(shape, *, name: str = "shape", minimum: int = 2) -> tuple[int, int]:
+    """Return an image shape argument as ``(H, W)`` Python ints.
+
+    The one checker of every ``shape`` argument of the package.
+
+    Parameters
+    ----------
+    shape : pair of int
+        ``(H, W)``: rows, then columns.  Booleans and floats are refused.
+    name : str, optional
+        The argument's name, for the error messages.
+    minimum : int, optional
+        The smallest allowed H and W.
+
+    Returns
+    -------
+    (int, int)
+
+    Raises
+    ------
+    TypeError
+        If `shape` is not a pair of integers.
+    ValueError
+        If H or W is below `minimum`.
+
+    Examples
+    --------
+    >>> check_shape((3, 4))
+    (3, 4)
+    >>> check_shape((1, 4))
+    Traceback (most recent call last):
+        ...
+    ValueError: shape must have H >= 2 and W >= 2, got (1, 4); pass (rows, columns)
+    """
+    try:
+        height, width = shape
+        if isinstance(height, (bool, np.bool_)) or isinstance(width, (bool, np.bool_)):
+            raise TypeError
+        height, width = operator.index(height), operator.index(width)
+    except (TypeError, ValueError):
+        raise TypeError(
+            f"{name} must be a pair of integers (H, W), got {shape!r}; pass (rows, columns)"
+        ) from None
+    if height < minimum or width < minimum:
+        raise ValueError(
+            f"{name} must have H >= {minimum} and W >= {minimum}, got {shape!r}; "
+            "pass (rows, columns)"
+        )
+    return height, width
+
+
+def _real_number(value, name: str) -> float:
+    """Return `value` as a float, or raise a TypeError naming `name`."""
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be a real number, got {value!r}") from None
+
+
+def positive_finite(value, name: str) -> float:
+    """Return `value` as a float after checking that it is finite and > 0.
+
+    Raises
+    ------
+    TypeError
+        If `value` is not a real number.
+    ValueError
+        If it is zero, negative, infinite or NaN.
+
+    Examples
+    --------
+    >>> positive_finite(2, "radius")
+    2.0
+    """
+    number = _real_number(value, name)
+    if not np.isfinite(number) or number <= 0:
+        raise ValueError(f"{name} must be finite and positive, got {value!r}")
+    return number
+
+
+def nonnegative_finite(value, name: str) -> float:
+    """Return `value` as a float after checking that it is finite and >= 0.
+
+    Raises
+    ------
+    TypeError
+        If `value` is not a real number.
+    ValueError
+        If it is negative, infinite or NaN.
+
+    Examples
+    --------
+    >>> nonnegative_finite(0, "dt")
+    0.0
+    """
+    number = _real_number(value, name)
+    if not np.isfinite(number) or number < 0:
+        raise ValueError(f"{name} must be finite and non-negative, got {value!r}")
+    return number

@@ -78,6 +78,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ._validation import check_shape, nonnegative_finite, positive_finite
+
 __all__ = [
     "DEFAULT_ISO",
     "MIN_DISTANCE",
@@ -92,53 +94,6 @@ DEFAULT_ISO = 1.0
 #: ``MIN_DISTANCE ** 2`` (in pixels), so a particle sitting exactly on a
 #: pixel centre gives a large but finite value there.
 MIN_DISTANCE = 1e-6
-
-
-def _positive_finite(value, name: str) -> float:
-    """Return ``value`` as a float after checking it is finite and > 0."""
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name} must be a real number, got {value!r}") from None
-    if not np.isfinite(number) or number <= 0:
-        raise ValueError(f"{name} must be finite and positive, got {value!r}")
-    return number
-
-
-def _nonnegative_finite(value, name: str) -> float:
-    """Return ``value`` as a float after checking it is finite and >= 0."""
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name} must be a real number, got {value!r}") from None
-    if not np.isfinite(number) or number < 0:
-        raise ValueError(f"{name} must be finite and non-negative, got {value!r}")
-    return number
-
-
-def _check_dt(dt) -> float:
-    """Return the time step ``dt`` as a float after checking it is finite and >= 0."""
-    try:
-        step = float(dt)
-    except (TypeError, ValueError):
-        raise TypeError(f"dt must be a real number, got {dt!r}") from None
-    if not np.isfinite(step) or step < 0:
-        raise ValueError(f"dt must be finite and non-negative, got {dt!r}")
-    return step
-
-
-def _check_shape(shape) -> tuple[int, int]:
-    """Return ``shape`` as ``(H, W)`` ints after checking both are >= 1."""
-    try:
-        height, width = shape
-        if isinstance(height, bool) or isinstance(width, bool):
-            raise TypeError
-        height, width = operator.index(height), operator.index(width)
-    except (TypeError, ValueError):
-        raise TypeError(f"shape must be a pair of integers (H, W), got {shape!r}") from None
-    if height < 1 or width < 1:
-        raise ValueError(f"shape must have H >= 1 and W >= 1, got {shape!r}")
-    return height, width
 
 
 def _check_points(points, name: str) -> np.ndarray:
@@ -209,9 +164,9 @@ def metaball_field(
            [5.e-01, 1.e+00, 5.e-01]])
     """
     points = _check_points(positions, "positions")
-    height, width = _check_shape(shape)
-    radius = _positive_finite(radius, "radius")
-    min_distance = _positive_finite(min_distance, "min_distance")
+    height, width = check_shape(shape, minimum=1)
+    radius = positive_finite(radius, "radius")
+    min_distance = positive_finite(min_distance, "min_distance")
     floor = min_distance * min_distance
     xs = np.arange(width, dtype=np.float64)
     ys = np.arange(height, dtype=np.float64)
@@ -295,8 +250,8 @@ class Metaballs:
     time: float = 0.0
 
     def __post_init__(self) -> None:
-        self.width = _positive_finite(self.width, "width")
-        self.height = _positive_finite(self.height, "height")
+        self.width = positive_finite(self.width, "width")
+        self.height = positive_finite(self.height, "height")
         self.positions = _check_points(self.positions, "positions")
         self.velocities = _check_points(self.velocities, "velocities")
         if len(self.positions) < 1:
@@ -320,14 +275,14 @@ class Metaballs:
         diagonal = float(np.hypot(self.width, self.height))
         if self.radius is None:
             self.radius = 0.08 * min(self.width, self.height)
-        self.radius = _positive_finite(self.radius, "radius")
-        self.strength = _nonnegative_finite(self.strength, "strength")
+        self.radius = positive_finite(self.radius, "radius")
+        self.strength = nonnegative_finite(self.strength, "strength")
         if self.length_scale is None:
             self.length_scale = 0.7 * diagonal
-        self.length_scale = _positive_finite(self.length_scale, "length_scale")
+        self.length_scale = positive_finite(self.length_scale, "length_scale")
         if self.max_speed is None:
             self.max_speed = 2.0 * diagonal
-        self.max_speed = _positive_finite(self.max_speed, "max_speed")
+        self.max_speed = positive_finite(self.max_speed, "max_speed")
         self.time = float(self.time)
         if not np.isfinite(self.time):
             raise ValueError(f"time must be finite, got {self.time!r}")
@@ -393,11 +348,11 @@ class Metaballs:
             raise TypeError(f"n must be an integer, got {n!r}") from None
         if n < 1:
             raise ValueError(f"n must be at least 1, got {n!r}")
-        width = _positive_finite(width, "width")
-        height = _positive_finite(height, "height")
+        width = positive_finite(width, "width")
+        height = positive_finite(height, "height")
         if speed is None:
             speed = 0.2 * min(width, height)
-        speed = _nonnegative_finite(speed, "speed")
+        speed = nonnegative_finite(speed, "speed")
         rng = np.random.default_rng(seed)
         low = np.array([0.1 * width, 0.1 * height])
         high = np.array([0.9 * width, 0.9 * height])
@@ -532,7 +487,7 @@ class Metaballs:
         >>> ball.positions, ball.velocities
         (array([[9., 5.]]), array([[-4.,  0.]]))
         """
-        dt = _check_dt(dt)
+        dt = nonnegative_finite(dt, "dt")
         with np.errstate(over="ignore", invalid="ignore"):
             velocities = self.velocities + self.accelerations() * dt
             if not np.all(np.isfinite(velocities)):
@@ -627,9 +582,9 @@ class Metaballs:
             raise TypeError(f"n_frames must be an integer, got {n_frames!r}") from None
         if n_frames < 0:
             raise ValueError(f"n_frames must be non-negative, got {n_frames!r}")
-        dt = _check_dt(dt)
+        dt = nonnegative_finite(dt, "dt")
         if shape is not None:
-            shape = _check_shape(shape)
+            shape = check_shape(shape, minimum=1)
         return self._frames(self.copy(), n_frames, dt, shape)
 
     @staticmethod
