@@ -36,6 +36,8 @@ import sys
 
 import numpy as np
 
+from ._optional import import_optional
+
 __all__ = ["main", "build_parser", "read_luminance", "OUTPUT_FORMATS"]
 
 #: Output extensions and the format they select.
@@ -67,22 +69,31 @@ def build_parser(prog=None) -> argparse.ArgumentParser:
     )
     parser.add_argument("input", metavar="INPUT", help="image file (PNG, JPEG, ...)")
     parser.add_argument(
-        "-o", "--output", required=True, metavar="OUTPUT",
+        "-o",
+        "--output",
+        required=True,
+        metavar="OUTPUT",
         help="output file: .svg, .geojson or .json",
     )
     parser.add_argument(
-        "--iso", type=float, default=0.5,
+        "--iso",
+        type=float,
+        default=0.5,
         help="iso value in 0..1: pixels brighter than this are inside (default 0.5)",
     )
     parser.add_argument(
         "--invert", action="store_true", help="trace the dark pixels instead (value -> 1 - value)"
     )
     parser.add_argument(
-        "--saddle", default="mean", choices=("mean", "separate", "join", "asymptotic"),
+        "--saddle",
+        default="mean",
+        choices=("mean", "separate", "join", "asymptotic"),
         help="how ambiguous saddle cells are resolved (default mean)",
     )
     parser.add_argument(
-        "--no-interpolate", dest="interpolate", action="store_false",
+        "--no-interpolate",
+        dest="interpolate",
+        action="store_false",
         help="put vertices at grid-edge midpoints instead of interpolating",
     )
     return parser
@@ -103,6 +114,8 @@ def read_luminance(path) -> np.ndarray:
     ------
     OSError
         If the file is missing or cannot be decoded as an image.
+    ImportError
+        If Pillow is not installed (it comes with the ``cli`` extra).
 
     Notes
     -----
@@ -113,7 +126,8 @@ def read_luminance(path) -> np.ndarray:
     colour spaces converted to RGB, and only the first frame of an animation
     is used.
     """
-    from PIL import Image, UnidentifiedImageError
+    Image = import_optional("PIL.Image", extra="cli", purpose="Reading an image file")
+    UnidentifiedImageError = Image.UnidentifiedImageError
 
     name = os.fspath(path)
     try:
@@ -164,8 +178,8 @@ def _output_format(path: str) -> str:
 
 def _trace(args) -> str:
     """Run the command on parsed arguments; returns the summary line."""
+    from . import marching_squares  # the public function, wherever the kernel lives
     from .export import dumps_geojson, to_geojson, to_svg
-    from .pipeline import marching_squares
 
     kind = _output_format(args.output)
     if not np.isfinite(args.iso):
@@ -178,9 +192,13 @@ def _trace(args) -> str:
         text = to_svg(contours)
     else:
         properties = {
-            "source": os.path.basename(args.input), "iso": args.iso, "invert": args.invert,
-            "saddle": args.saddle, "interpolate": args.interpolate,
-            "width": image.shape[1], "height": image.shape[0],
+            "source": os.path.basename(args.input),
+            "iso": args.iso,
+            "invert": args.invert,
+            "saddle": args.saddle,
+            "interpolate": args.interpolate,
+            "width": image.shape[1],
+            "height": image.shape[0],
         }
         text = dumps_geojson(to_geojson(contours), properties)
     with open(args.output, "w", encoding="utf-8") as handle:
@@ -219,8 +237,7 @@ def main(argv=None, *, prog=None) -> int:
         print(f"{prog}: error: {_one_line(exc)}", file=sys.stderr)
         return 1
     except Exception as exc:  # noqa: BLE001 - never a traceback
-        print(f"{prog}: error: unexpected {type(exc).__name__}: {_one_line(exc)}",
-              file=sys.stderr)
+        print(f"{prog}: error: unexpected {type(exc).__name__}: {_one_line(exc)}", file=sys.stderr)
         return 1
     print(summary)
     return 0
