@@ -46,46 +46,28 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from .hierarchy import shape_index
+from ._optional import import_optional, install_hint
+from ._rings import lattice_keys, require_closed, reversed_order, ring_of_vertex, signed_areas
+from .hierarchy import hierarchy_of, shape_index
 
 __all__ = ["to_shapely", "to_geojson", "to_svg", "to_path", "plot", "parse_transform"]
 
-_SHAPELY_HINT = (
-    'pip install "marching-squares[geo]" (or: pip install "shapely>=2.1")'
-)
+#: The oldest shapely with ``make_valid(method="structure")``.
+_SHAPELY_MINIMUM = (2, 1)
 
 
 def _import_shapely():
-    """Import shapely 2.1+, or raise an ImportError that says what to install."""
-    try:
-        import shapely
-    except ImportError as exc:
-        raise ImportError(
-            f"this needs shapely >= 2.1, an optional dependency of marching-squares: "
-            f"{_SHAPELY_HINT}"
-        ) from exc
+    """Import shapely 2.1+, or raise an ImportError that names the ``geo`` extra."""
+    shapely = import_optional(
+        "shapely", extra="geo", purpose="shapely output (to_shapely, or repairing touching shapes)"
+    )
     major, minor = (int(part) for part in shapely.__version__.split(".")[:2])
-    if (major, minor) < (2, 1):
+    if (major, minor) < _SHAPELY_MINIMUM:
         raise ImportError(
-            f"this needs shapely >= 2.1 (for make_valid(method='structure')), found "
-            f"shapely {shapely.__version__}: {_SHAPELY_HINT}"
+            f"shapely output needs shapely >= 2.1 (for make_valid(method='structure')), "
+            f"found shapely {shapely.__version__}; install it with {install_hint('geo')}"
         )
     return shapely
-
-
-def _hierarchy(contours):
-    """(parents, depth), computed once per Contours and cached there."""
-    return contours.parents, contours.depth
-
-
-def _check_closed(contours, what: str) -> None:
-    closed = np.asarray(contours.closed)
-    if not closed.all():
-        raise ValueError(
-            f"{what} needs closed rings, but {int((~closed).sum())} of the {len(closed)} "
-            "rings are open chains cut at the image border; call "
-            "marching_squares(..., pad=True) (the default)"
-        )
 
 
 def _shape_layout(contours):
@@ -101,7 +83,7 @@ def _shape_layout(contours):
         Vertex indices in the order of `ring_order`.
     n_shapes : int
     """
-    parents, depth = _hierarchy(contours)
+    parents, depth = hierarchy_of(contours)
     outers, shape = shape_index(parents, depth)
     count = len(parents)
     is_hole = depth % 2 == 1
@@ -122,21 +104,17 @@ def _dirty_shapes(contours, ring_shape_of_ring, n_shapes) -> np.ndarray:
     interpolation the midpoints of grid edges: so only vertices on the
     half-integer lattice are compared, as integer keys.
     """
-    vertices = np.asarray(contours.vertices)
-    x2, y2 = 2.0 * vertices[:, 0], 2.0 * vertices[:, 1]
-    lattice = np.flatnonzero((x2 == np.floor(x2)) & (y2 == np.floor(y2)))
+    lattice, keys = lattice_keys(contours.vertices, contours.shape[1])
     dirty = np.zeros(n_shapes, dtype=bool)
     if lattice.size < 2:
         return dirty
-    width = 2 * contours.shape[1] + 1
-    keys = y2[lattice].astype(np.int64) * width + x2[lattice].astype(np.int64)
     order = np.argsort(keys, kind="stable")
     sorted_keys = keys[order]
     same = sorted_keys[1:] == sorted_keys[:-1]
     repeated = np.zeros(lattice.size, dtype=bool)
     repeated[1:] |= same
     repeated[:-1] |= same
-    ring = np.repeat(np.arange(len(contours)), np.diff(contours.offsets))
+    ring = ring_of_vertex(contours.offsets)
     bad_rings = ring[lattice[order[repeated]]]
     dirty[ring_shape_of_ring[bad_rings]] = True
     return dirty
@@ -152,7 +130,9 @@ def _polygons(contours):
     ring_order, ring_shape, vertex_order, n_shapes = _shape_layout(contours)
     vertices = np.asarray(contours.vertices)[vertex_order]
     lengths = np.diff(np.asarray(contours.offsets))[ring_order]
-    rings = shapely.linearrings(vertices, indices=np.repeat(np.arange(lengths.size), lengths))
+    rings = shapely.linearrings(
+        vertices, indices=ring_of_vertex(np.concatenate([[0], np.cumsum(lengths)]))
+    )
     polygons = shapely.polygons(rings, indices=ring_shape)
     shape_of_ring = np.empty(len(contours), dtype=np.int64)
     shape_of_ring[ring_order] = ring_shape
@@ -197,7 +177,8 @@ def _repair(shapely, polygons, bad, rings, ring_shape):
         if failed.any():
             merged[failed] = [
                 shapely.make_valid(shapely.multipolygons(g), **keep)
-                for g, bad_merge in zip(groups, failed, strict=True) if bad_merge
+                for g, bad_merge in zip(groups, failed, strict=True)
+                if bad_merge
             ]
         repaired[with_holes] = shapely.difference(repaired[with_holes], merged)
     failed = ~shapely.is_valid(repaired)
@@ -245,7 +226,7 @@ def to_shapely(contours):
     ('Polygon', 1, True)
     """
     shapely = _import_shapely()
-    _check_closed(contours, "to_shapely")
+    require_closed(contours.closed, "to_shapely")
     if len(contours) == 0:
         return shapely.MultiPolygon()
     polygons, dirty, rings, ring_shape = _polygons(contours)
@@ -297,8 +278,9 @@ def parse_transform(transform) -> np.ndarray:
     [[2.0, 0.0, 10.0], [0.0, -2.0, 50.0]]
     """
     try:
-        matrix = np.asarray(tuple(transform) if not hasattr(transform, "shape") else transform,
-                            dtype=np.float64)
+        matrix = np.asarray(
+            tuple(transform) if not hasattr(transform, "shape") else transform, dtype=np.float64
+        )
     except (TypeError, ValueError):
         raise ValueError(
             f"transform must be 6 numbers (a, b, c, d, e, f) or a 2x3 / 3x3 matrix, "
@@ -351,15 +333,6 @@ def _valid_rings(contours):
     return coords, ring_offsets, np.asarray(polygon_offsets, dtype=np.int64)
 
 
-def _ring_areas(coords, ring_offsets):
-    if coords.size == 0:
-        return np.zeros(0)
-    x, y = coords[:, 0], coords[:, 1]
-    following = np.arange(1, len(x) + 1)
-    following[ring_offsets[1:] - 1] = ring_offsets[:-1]
-    return 0.5 * np.add.reduceat(x * y[following] - x[following] * y, ring_offsets[:-1])
-
-
 def to_geojson(contours, transform=None) -> dict:
     """The region inside the contours as a GeoJSON MultiPolygon (RFC 7946).
 
@@ -405,21 +378,19 @@ def to_geojson(contours, transform=None) -> dict:
     >>> geo["type"], len(geo["coordinates"]), geo["coordinates"][0][0][:2]
     ('MultiPolygon', 1, [[0.5, 1.0], [1.0, 0.5]])
     """
-    _check_closed(contours, "to_geojson")
+    require_closed(contours.closed, "to_geojson")
     coords, ring_offsets, polygon_offsets = _valid_rings(contours)
     if transform is not None:
         matrix = parse_transform(transform)
         coords = coords @ matrix[:, :2].T + matrix[:, 2]
     # Orient: exteriors (first ring of each polygon) positive, holes negative.
-    areas = _ring_areas(coords, ring_offsets)
+    areas = signed_areas(coords, ring_offsets)
     is_exterior = np.zeros(ring_offsets.size - 1, dtype=bool)
     is_exterior[polygon_offsets[:-1]] = True
     flip = np.where(is_exterior, areas < 0, areas > 0)
     if flip.any():
-        lengths = np.diff(ring_offsets)
-        ring = np.repeat(np.arange(lengths.size), lengths)
-        local = np.arange(len(coords)) - ring_offsets[ring]
-        mirrored = ring_offsets[ring] + lengths[ring] - 1 - local
+        ring = ring_of_vertex(ring_offsets)
+        mirrored = reversed_order(ring_offsets)
         coords = coords[np.where(flip[ring], mirrored, np.arange(len(coords)))]
     points = coords.tolist()
     rings = [
@@ -506,7 +477,7 @@ def to_svg(
     >>> svg.count("<path"), 'viewBox="-0.5 -0.5 4 4"' in svg
     (1, True)
     """
-    _check_closed(contours, "to_svg")
+    require_closed(contours.closed, "to_svg")
     if fill_rule not in _FILL_RULES:
         raise ValueError(f"fill_rule must be one of {_FILL_RULES}, got {fill_rule!r}")
     precision = int(precision)
@@ -568,18 +539,60 @@ def _num(value: float) -> str:
 # ----------------------------------------------------------------------------
 
 
-def to_path(contours):
-    """All rings as one compound matplotlib Path, for filled drawing.
+def _ring_selection(contours, rings) -> np.ndarray:
+    """The ring indices `rings` as an int64 array (default: every ring)."""
+    count = len(np.asarray(contours.offsets)) - 1
+    if rings is None:
+        return np.arange(count, dtype=np.int64)
+    selection = np.asarray(rings)
+    if selection.size == 0:
+        return np.zeros(0, dtype=np.int64)
+    if selection.ndim != 1 or selection.dtype.kind not in "iu":
+        raise TypeError(
+            f"rings must be a sequence of ring indices (integers), got {rings!r}; "
+            "pass None for every ring"
+        )
+    bad = (selection < -count) | (selection >= count)
+    if bad.any():
+        raise IndexError(f"ring index {selection[bad][0]} out of range for {count} rings")
+    return selection.astype(np.int64) % max(count, 1)
 
-    Every ring is a closed subpath (MOVETO, LINETO..., CLOSEPOLY).  Holes
-    run opposite to their outer boundaries, so the path fills correctly with
-    matplotlib's nonzero rule.  Coordinates are (x, y) = (column, row): draw
-    it over ``imshow(image)`` or invert the y axis.
+
+def to_path(contours, rings=None, *, allow_open=False):
+    """Rings as one compound matplotlib Path.
+
+    Every closed ring is a closed subpath (MOVETO, LINETO..., CLOSEPOLY).
+    Holes run opposite to their outer boundaries, so the path fills
+    correctly with matplotlib's nonzero rule.  Coordinates are (x, y) =
+    (column, row): draw it over ``imshow(image)`` or invert the y axis.
+    This is the package's one builder of compound paths; the figures and
+    widgets draw with it.
+
+    Parameters
+    ----------
+    contours : Contours
+        Or anything with ``vertices``, ``offsets`` and ``closed``.
+    rings : sequence of int, optional
+        The ring indices to include, in this order (negative indices count
+        from the end).  Default: every ring.
+    allow_open : bool, optional
+        Include open chains (``pad=False``) as open subpaths (MOVETO,
+        LINETO..., no CLOSEPOLY), for drawing lines.  By default an open
+        chain among the selected rings is an error, since it cannot be
+        filled.
+
+    Returns
+    -------
+    matplotlib.path.Path
 
     Raises
     ------
     ValueError
-        For open rings (``pad=False``).
+        If a selected ring is open and `allow_open` is False.
+    IndexError, TypeError
+        For a ring index out of range or not an integer.
+    ImportError
+        If matplotlib (the ``plot`` extra) is not installed.
 
     Examples
     --------
@@ -589,27 +602,29 @@ def to_path(contours):
     >>> path = to_path(marching_squares(image, 0.5))
     >>> len(path.vertices), path.codes[[0, 1, -1]].tolist()
     (9, [1, 2, 79])
+    >>> half = np.zeros((4, 4)); half[:, :2] = 1          # cut open by the border
+    >>> chain = to_path(marching_squares(half, 0.5, pad=False), allow_open=True)
+    >>> chain.codes.tolist()
+    [1, 2, 2, 2]
     """
-    from matplotlib.path import Path
-
-    _check_closed(contours, "to_path")
-    vertices = np.asarray(contours.vertices)
-    offsets = np.asarray(contours.offsets)
-    count = len(contours)
-    if count == 0:
-        return Path(np.zeros((0, 2)), np.zeros(0, dtype=Path.code_type))
-    # Insert one closing vertex (a copy of the first) after every ring.
-    total = len(vertices) + count
-    closing_at = offsets[1:] + np.arange(count)  # positions in the output
-    is_vertex = np.ones(total, dtype=bool)
-    is_vertex[closing_at] = False
-    out = np.empty((total, 2))
-    out[is_vertex] = vertices
-    out[closing_at] = vertices[offsets[:-1]]
-    codes = np.full(total, Path.LINETO, dtype=Path.code_type)
-    codes[closing_at] = Path.CLOSEPOLY
-    codes[offsets[:-1] + np.arange(count)] = Path.MOVETO
-    return Path(out, codes)
+    Path = import_optional("matplotlib.path", extra="plot", purpose="to_path()").Path
+    selection = _ring_selection(contours, rings)
+    closed = np.asarray(contours.closed, dtype=bool)[selection]
+    if not allow_open:
+        require_closed(closed, "to_path")
+    vertices = np.asarray(contours.vertices, dtype=np.float64).reshape(-1, 2)
+    offsets = np.asarray(contours.offsets, dtype=np.int64)
+    starts, lengths = offsets[:-1][selection], np.diff(offsets)[selection]
+    # A closed ring gets one closing vertex, a copy of its first.
+    path_lengths = lengths + closed
+    path_starts = np.concatenate([[0], np.cumsum(path_lengths)[:-1]]).astype(np.int64)
+    piece = ring_of_vertex(np.concatenate([[0], np.cumsum(path_lengths)]))
+    local = np.arange(piece.size) - path_starts[piece]
+    local[local == lengths[piece]] = 0
+    codes = np.full(piece.size, Path.LINETO, dtype=Path.code_type)
+    codes[path_starts[path_lengths > 0]] = Path.MOVETO
+    codes[(path_starts + lengths)[closed]] = Path.CLOSEPOLY
+    return Path(vertices[starts[piece] + local], codes)
 
 
 def plot(contours, ax=None, *, filled=True, **kwargs):
@@ -653,18 +668,15 @@ def plot(contours, ax=None, *, filled=True, **kwargs):
     'PathPatch'
     >>> plt.close(fig)
     """
-    import matplotlib.pyplot as plt
-
     if ax is None:
-        ax = plt.gca()
+        ax = import_optional("matplotlib.pyplot", extra="plot", purpose="plot()").gca()
     if filled:
-        from matplotlib.patches import PathPatch
-
-        artist = PathPatch(to_path(contours), **kwargs)
+        patches = import_optional("matplotlib.patches", extra="plot", purpose="plot()")
+        artist = patches.PathPatch(to_path(contours), **kwargs)
         ax.add_patch(artist)
     else:
-        from matplotlib.collections import LineCollection
-
+        collections = import_optional("matplotlib.collections", extra="plot", purpose="plot()")
+        LineCollection = collections.LineCollection
         segments = []
         for ring, is_closed in zip(contours.rings(), np.asarray(contours.closed), strict=True):
             segments.append(np.vstack([ring, ring[:1]]) if is_closed else ring)

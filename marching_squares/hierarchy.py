@@ -62,7 +62,17 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["ring_hierarchy", "inside_from_cases", "shape_index", "holes_of", "shapes"]
+from ._rings import at_inside_pixel, require_closed, ring_of_vertex, signed_areas, successors
+
+__all__ = [
+    "ring_hierarchy",
+    "hierarchy_of",
+    "inside_from_cases",
+    "shape_index",
+    "holes_of",
+    "shapes",
+    "shape_groups",
+]
 
 
 def inside_from_cases(cases, shape) -> np.ndarray:
@@ -99,22 +109,6 @@ def inside_from_cases(cases, shape) -> np.ndarray:
     inside[:-1, -1] = (cases[:, -1] & 4) == 0  # C, upper right, of the last column
     inside[-1, -1] = (cases[-1, -1] & 2) == 0  # B
     return inside
-
-
-def _on_inside_pixel(inside, x, row) -> np.ndarray:
-    """Whether each point (x, row) is the centre of an inside pixel."""
-    on_pixel = x == np.floor(x)
-    result = np.zeros(x.shape, dtype=bool)
-    result[on_pixel] = inside[row[on_pixel], x[on_pixel].astype(np.int64)]
-    return result
-
-
-def _segments(vertices, offsets):
-    """Start and end point of every edge of the closed rings."""
-    n = len(vertices)
-    following = np.arange(1, n + 1)
-    following[offsets[1:] - 1] = offsets[:-1]
-    return vertices, vertices[following]
 
 
 def ring_hierarchy(contours) -> tuple[np.ndarray, np.ndarray]:
@@ -166,31 +160,22 @@ def ring_hierarchy(contours) -> tuple[np.ndarray, np.ndarray]:
     count = len(contours)
     if count == 0:
         return np.zeros(0, np.int64), np.zeros(0, np.int64)
-    closed = np.asarray(contours.closed)
-    if not closed.all():
-        raise ValueError(
-            f"parents and depth need closed rings, but {int((~closed).sum())} of the "
-            f"{count} rings are open chains cut at the image border; call "
-            "marching_squares(..., pad=True) (the default) to close them"
-        )
+    require_closed(contours.closed, "the ring hierarchy (parents, depth)")
     vertices = np.asarray(contours.vertices, dtype=np.float64)
     offsets = np.asarray(contours.offsets, dtype=np.int64)
     inside = inside_from_cases(contours.cases, contours.shape)
-    ring = np.repeat(np.arange(count), np.diff(offsets))
-    start, end = _segments(vertices, offsets)
+    ring = ring_of_vertex(offsets)
+    start, end = vertices, vertices[successors(offsets)]
     x0, y0 = start[:, 0], start[:, 1]
     x1, y1 = end[:, 0], end[:, 1]
 
     # Outer boundary or hole: the sign of the area; for zero-area strips,
     # whether they run through inside pixel centres.
-    areas = np.asarray(contours.signed_areas())
+    areas = signed_areas(vertices, offsets)
     outer = areas > 0
     flat = np.flatnonzero(areas == 0)
     if flat.size:
-        on_centre = (x0 == np.floor(x0)) & (y0 == np.floor(y0))
-        through_inside = np.zeros(len(vertices), dtype=bool)
-        cx, cy = x0[on_centre].astype(np.int64), y0[on_centre].astype(np.int64)
-        through_inside[on_centre] = inside[cy, cx]
+        through_inside = at_inside_pixel(x0, y0, inside)
         hits = np.bincount(ring[through_inside], minlength=count) > 0
         outer[flat] = hits[flat]
 
@@ -245,11 +230,7 @@ def _crossings(x0, y0, x1, y1, ring, inside, *, below, rows=None):
     # The strip is inside iff one of its ends is an inside pixel's centre
     # (pixels exactly at iso make outside strips, pixels next to a missing
     # one or the border inside strips).
-    strip_inside = _on_inside_pixel(inside, x_row, row)
-    far_on_row = y_far == np.floor(y_far)
-    strip_inside[far_on_row] |= _on_inside_pixel(
-        inside, x_far[far_on_row], y_far[far_on_row].astype(np.int64)
-    )
+    strip_inside = at_inside_pixel(x_row, row, inside) | at_inside_pixel(x_far, y_far, inside)
     tie = (down == strip_inside).astype(np.int8)  # 0 for the left edge
     return seg, row, x_row, slope, tie, down
 
@@ -311,8 +292,11 @@ def _query_points_below(x0, y0, x1, y1, ring, inside, width, offsets, targets):
     rows = np.concatenate([row, q_row])
     xs = np.concatenate([x_row, q_x])
     order = _sort_crossings(
-        rows, xs, np.concatenate([slope, np.zeros(targets.size)]),
-        np.concatenate([tie, np.zeros(targets.size, np.int8)]), width,
+        rows,
+        xs,
+        np.concatenate([slope, np.zeros(targets.size)]),
+        np.concatenate([tie, np.zeros(targets.size, np.int8)]),
+        width,
     )
     is_real = order < n_cross
     positions = np.arange(order.size)
@@ -467,3 +451,100 @@ def shapes(parents, depth) -> list[tuple[int, np.ndarray]]:
     counts = np.bincount(shape[holes], minlength=outers.size)
     pieces = np.split(holes, np.cumsum(counts)[:-1]) if outers.size else []
     return [(int(o), h) for o, h in zip(outers, pieces, strict=True)]
+
+
+def hierarchy_of(contours) -> tuple[np.ndarray, np.ndarray]:
+    """``(parents, depth)`` of `contours`, from its cache when it has one.
+
+    A :class:`~marching_squares.Contours` computes its hierarchy once and
+    keeps it (its ``parents`` and ``depth``); any other object with the
+    same ring attributes gets :func:`ring_hierarchy` computed afresh.
+
+    Examples
+    --------
+    >>> from marching_squares import marching_squares
+    >>> image = np.zeros((5, 5)); image[1:4, 1:4] = 1
+    >>> [a.tolist() for a in hierarchy_of(marching_squares(image, 0.5))]
+    [[-1], [0]]
+    """
+    if hasattr(contours, "parents") and hasattr(contours, "depth"):
+        return contours.parents, contours.depth
+    return ring_hierarchy(contours)
+
+
+def _contains(polygon, points) -> np.ndarray:
+    """Whether each point lies inside `polygon` (K, 2), by the even-odd rule."""
+    x, y = points[:, 0, None], points[:, 1, None]
+    x0, y0 = polygon[:, 0], polygon[:, 1]
+    x1, y1 = np.roll(x0, -1), np.roll(y0, -1)
+    straddles = (y0 > y) != (y1 > y)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x_cross = x0 + (y - y0) * (x1 - x0) / (y1 - y0)
+    return np.count_nonzero(straddles & (x < x_cross), axis=1) % 2 == 1
+
+
+def _groups_by_containment(contours) -> list[list[int]]:
+    """:func:`shape_groups` for a result with open chains: containment tests.
+
+    Each hole (closed, negative area) joins the smallest outer ring (closed,
+    positive area) that contains its first vertex; a hole inside no outer
+    ring is a group of its own.  Open chains and rings of zero area are
+    left out.
+    """
+    vertices = np.asarray(contours.vertices, dtype=np.float64).reshape(-1, 2)
+    offsets = np.asarray(contours.offsets, dtype=np.int64)
+    closed = np.asarray(contours.closed, dtype=bool)
+    areas = signed_areas(vertices, offsets)
+    outers = np.flatnonzero(closed & (areas > 0))
+    holes = np.flatnonzero(closed & (areas < 0))
+    owner = np.full(holes.size, -1, dtype=np.int64)
+    if holes.size and outers.size:
+        probes = vertices[offsets[holes]]
+        smallest = np.full(holes.size, np.inf)
+        for k in outers:
+            inside = _contains(vertices[offsets[k] : offsets[k + 1]], probes)
+            better = inside & (areas[k] < smallest)
+            smallest[better], owner[better] = areas[k], k
+    groups = {int(k): [int(k)] for k in outers}
+    for hole, parent in zip(holes.tolist(), owner.tolist(), strict=True):
+        groups.setdefault(parent if parent >= 0 else hole, []).append(hole)
+    return [groups[k] for k in sorted(groups)]
+
+
+def shape_groups(contours) -> list[list[int]]:
+    """Group the closed rings into shapes: an outer ring with its holes.
+
+    A hole belongs to the outer ring of the region it is cut out of; a
+    shape inside a hole is a shape of its own.  When every ring is closed
+    this is :func:`shapes` of the ring hierarchy; with open chains
+    (``pad=False``), which have no hierarchy, each hole (negative signed
+    area) joins the smallest outer ring (positive signed area) that
+    contains it, and the open chains are left out.
+
+    Parameters
+    ----------
+    contours : Contours
+        Or anything with ``vertices``, ``offsets``, ``closed``, ``cases``
+        and ``shape``.
+
+    Returns
+    -------
+    list of list of int
+        One list per shape: the outer ring index first, then its holes, in
+        ring order.  Shapes are sorted by their outer ring index; a hole
+        with no enclosing ring (only possible with open chains around it)
+        makes a group of its own.
+
+    Examples
+    --------
+    >>> from marching_squares import marching_squares
+    >>> ring = np.zeros((9, 9)); ring[1:8, 1:8] = 1; ring[3:6, 3:6] = 0
+    >>> ring[4, 4] = 1                      # a dot inside the hole
+    >>> shape_groups(marching_squares(ring, 0.5))
+    [[0, 1], [2]]
+    """
+    if not np.asarray(contours.closed, dtype=bool).all():
+        return _groups_by_containment(contours)
+    return [
+        [outer, *(int(hole) for hole in holes)] for outer, holes in shapes(*hierarchy_of(contours))
+    ]

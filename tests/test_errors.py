@@ -345,7 +345,9 @@ def test_input_never_modified():
             marching_squares(image, 0.2, pad=pad, saddle="asymptotic")
         np.testing.assert_array_equal(image, before, err_msg=name)
         assert flags == (
-            image.flags.writeable, image.flags.c_contiguous, image.flags.f_contiguous
+            image.flags.writeable,
+            image.flags.c_contiguous,
+            image.flags.f_contiguous,
         ), name
     mask = np.zeros(base.shape, bool)
     mask[5, 5] = True
@@ -372,3 +374,46 @@ def test_read_only_and_views_give_the_contiguous_result():
     for ring in transposed.rings():
         mirrored = ring[::-1, ::-1]  # swap x, y; reverse to keep the inside left
         assert any(same_cycle(mirrored, other, atol=1e-12) for other in reference.rings())
+
+
+# ----------------------------------------------------------------------------
+# the shared argument checkers of marching_squares._validation
+# ----------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("shape", [(3, 4), [2, 2], (np.int32(5), np.int64(7))])
+def test_check_shape_accepts_pairs_of_integers(shape):
+    from marching_squares._validation import check_shape
+
+    height, width = check_shape(shape)
+    assert (height, width) == (int(shape[0]), int(shape[1]))
+    assert type(height) is int and type(width) is int
+
+
+@pytest.mark.parametrize("shape", [(3,), (2, 3, 4), (2.0, 3), (True, 3), "ab", 7, None])
+def test_check_shape_refuses_what_is_not_a_pair_of_integers(shape):
+    from marching_squares._validation import check_shape
+
+    with pytest.raises(TypeError, match=r"size must be a pair of integers \(H, W\)"):
+        check_shape(shape, name="size")
+
+
+@pytest.mark.parametrize(("shape", "minimum"), [((1, 5), 2), ((5, 0), 1), ((7, 8), 8)])
+def test_check_shape_refuses_small_shapes_and_says_the_minimum(shape, minimum):
+    from marching_squares._validation import check_shape
+
+    with pytest.raises(ValueError, match=f"H >= {minimum} and W >= {minimum}, got"):
+        check_shape(shape, minimum=minimum)
+
+
+@pytest.mark.parametrize("value", [0, -1.0, float("inf"), float("nan")])
+def test_positive_finite_refuses(value):
+    from marching_squares._validation import nonnegative_finite, positive_finite
+
+    with pytest.raises(ValueError, match="radius must be finite and positive"):
+        positive_finite(value, "radius")
+    if value != 0:
+        with pytest.raises(ValueError, match="dt must be finite and non-negative"):
+            nonnegative_finite(value, "dt")
+    with pytest.raises(TypeError, match="dt must be a real number"):
+        nonnegative_finite("x", "dt")

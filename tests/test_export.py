@@ -18,7 +18,7 @@ import shapely
 from geometry import distance_to_segments, make_smooth_field, ring_segments, shoelace
 
 from marching_squares import marching_squares
-from marching_squares.export import parse_transform, to_geojson, to_shapely
+from marching_squares.export import parse_transform, to_geojson, to_path, to_shapely
 
 matplotlib.use("Agg")
 
@@ -111,8 +111,9 @@ def test_missing_shapely_gives_a_clear_error(monkeypatch):
 
 def geojson_areas(geometry):
     """Shoelace area of every ring of a GeoJSON MultiPolygon, per polygon."""
-    return [[shoelace(np.asarray(ring)[:-1]) for ring in polygon]
-            for polygon in geometry["coordinates"]]
+    return [
+        [shoelace(np.asarray(ring)[:-1]) for ring in polygon] for polygon in geometry["coordinates"]
+    ]
 
 
 @pytest.mark.parametrize("case", ["smooth", "quantized"])
@@ -151,14 +152,20 @@ def test_geojson_transform():
     pixel = contours.vertices
     assert first[:, 0].min() == pytest.approx(500.0 + 2.0 * pixel[:, 0].min())
     assert first[:, 1].max() == pytest.approx(1000.0 - 2.0 * pixel[:, 1].min())
-    np.testing.assert_array_equal(parse_transform(np.array(transform).reshape(2, 3)),
-                                  parse_transform(list(transform) + [0, 0, 1]))
+    np.testing.assert_array_equal(
+        parse_transform(np.array(transform).reshape(2, 3)),
+        parse_transform(list(transform) + [0, 0, 1]),
+    )
 
 
 @pytest.mark.parametrize(
     "bad, message",
-    [((1, 2, 3), "6 numbers"), ((1, 0, 0, 0, 0, 0), "invertible"),
-     ((1, 0, np.nan, 0, 1, 0), "finite"), ("abc", "6 numbers")],
+    [
+        ((1, 2, 3), "6 numbers"),
+        ((1, 0, 0, 0, 0, 0), "invertible"),
+        ((1, 0, np.nan, 0, 1, 0), "finite"),
+        ("abc", "6 numbers"),
+    ],
 )
 def test_geojson_bad_transform(bad, message):
     contours = marching_squares(np.eye(4), 0.5)
@@ -208,9 +215,14 @@ def test_svg_options_and_errors():
     root = ET.fromstring(svg)
     assert (root.get("width"), root.get("height")) == ("15", "15")
     assert root.find("{http://www.w3.org/2000/svg}rect").get("fill") == "white"
-    assert ET.fromstring(contours.to_svg(fill='a"b<')).find(  # attribute escaped
-        "{http://www.w3.org/2000/svg}g"
-    ).get("fill") == 'a"b<'
+    assert (
+        ET.fromstring(contours.to_svg(fill='a"b<'))
+        .find(  # attribute escaped
+            "{http://www.w3.org/2000/svg}g"
+        )
+        .get("fill")
+        == 'a"b<'
+    )
     ET.fromstring(marching_squares(np.zeros((3, 3)), 0.5).to_svg())  # empty but valid
     with pytest.raises(ValueError, match="fill_rule"):
         contours.to_svg(fill_rule="winding")
@@ -280,3 +292,53 @@ def test_open_chains_are_refused(method):
     image[:3, :3] = 1
     with pytest.raises(ValueError, match="pad=True"):
         getattr(marching_squares(image, 0.5, pad=False), method)()
+
+
+def test_path_of_selected_rings_in_the_given_order():
+    field = make_smooth_field((24, 28), 5)
+    contours = marching_squares(field, 0.3)
+    assert len(contours) >= 3
+    chosen = [2, 0, -1]
+    path = to_path(contours, chosen)
+    starts = np.flatnonzero(path.codes == path.MOVETO)
+    pieces = np.split(path.vertices, starts[1:])
+    assert len(pieces) == len(chosen)
+    for piece, k in zip(pieces, chosen, strict=True):
+        ring = contours[k]
+        np.testing.assert_array_equal(piece[:-1], ring)
+        np.testing.assert_array_equal(piece[-1], ring[0])
+    assert len(to_path(contours, []).vertices) == 0
+    with pytest.raises(IndexError, match="out of range"):
+        to_path(contours, [len(contours)])
+    with pytest.raises(TypeError, match="ring indices"):
+        to_path(contours, [0.5])
+
+
+def test_open_chains_become_open_subpaths():
+    image = np.zeros((7, 9))
+    image[:4, :3] = 1  # reaches the border: an open chain with pad=False
+    image[3:5, 5:7] = 1  # inside: a closed ring
+    contours = marching_squares(image, 0.5, pad=False)
+    assert sorted(contours.closed.tolist()) == [False, True]
+    path = to_path(contours, allow_open=True)
+    starts = np.flatnonzero(path.codes == path.MOVETO)
+    pieces = np.split(np.arange(len(path.codes)), starts[1:])
+    for piece, ring, is_closed in zip(pieces, contours.rings(), contours.closed, strict=True):
+        codes = path.codes[piece]
+        assert (codes[-1] == path.CLOSEPOLY) == is_closed
+        assert len(piece) == len(ring) + int(is_closed)
+        np.testing.assert_array_equal(path.vertices[piece][: len(ring)], ring)
+    with pytest.raises(ValueError, match="open chains"):
+        to_path(contours)
+    # Selecting only the closed ring needs no allow_open.
+    closed_ring = int(np.flatnonzero(contours.closed)[0])
+    assert int((to_path(contours, [closed_ring]).codes == 79).sum()) == 1
+
+
+def test_missing_matplotlib_names_the_plot_extra(monkeypatch):
+    image = np.zeros((5, 5))
+    image[1:4, 1:4] = 1
+    contours = marching_squares(image, 0.5)
+    monkeypatch.setitem(sys.modules, "matplotlib.path", None)
+    with pytest.raises(ImportError, match=r"marching-squares\[plot\]"):
+        to_path(contours)

@@ -23,7 +23,7 @@ from geometry import make_smooth_field, saddle_joined, shoelace, winding_numbers
 from scipy.ndimage import label
 
 from marching_squares import marching_squares
-from marching_squares.hierarchy import holes_of, ring_hierarchy, shape_index, shapes
+from marching_squares.hierarchy import holes_of, ring_hierarchy, shape_groups, shape_index, shapes
 
 SADDLE_RULES = ("separate", "join", "mean", "asymptotic")
 
@@ -45,8 +45,7 @@ def containment_parents(contours):
     for k, ring in enumerate(rings):
         point = 0.5 * (ring[0] + ring[1])
         enclosing = [
-            j for j in range(len(rings))
-            if j != k and winding_numbers([rings[j]], [point])[0] != 0
+            j for j in range(len(rings)) if j != k and winding_numbers([rings[j]], [point])[0] != 0
         ]
         parents.append(min(enclosing, key=lambda j: areas[j]) if enclosing else -1)
     return np.array(parents, dtype=np.int64)
@@ -87,12 +86,19 @@ def topology_oracle(image, iso, rule):
                 union(int(m), int(members[0]))
     for r in range(height - 1):
         for c in range(width - 1):
-            d, cc, a, b = inside[r + 1, c + 1], inside[r + 1, c + 2], inside[r + 2, c + 1], inside[
-                r + 2, c + 2
-            ]
+            d, cc, a, b = (
+                inside[r + 1, c + 1],
+                inside[r + 1, c + 2],
+                inside[r + 2, c + 1],
+                inside[r + 2, c + 2],
+            )
             if d == b and cc == a and d != cc:
-                corners = {"D": values[r, c], "C": values[r, c + 1],
-                           "A": values[r + 1, c], "B": values[r + 1, c + 1]}
+                corners = {
+                    "D": values[r, c],
+                    "C": values[r, c + 1],
+                    "A": values[r + 1, c],
+                    "B": values[r + 1, c + 1],
+                }
                 joined = saddle_joined(corners, iso, rule)
                 if joined is None:
                     return None
@@ -158,11 +164,11 @@ def towers_image():
     image = np.zeros((40, 110))
     towers = []
     specs = [  # (top, left, size, levels)
-        (4, 3, 31, 4),     # free standing, depth 0..3
-        (0, 38, 27, 3),    # touching the top border
-        (13, 70, 27, 2),   # touching the bottom border
-        (5, 99, 11, 2),    # touching the right border
-        (30, 40, 9, 1),    # a lone square
+        (4, 3, 31, 4),  # free standing, depth 0..3
+        (0, 38, 27, 3),  # touching the top border
+        (13, 70, 27, 2),  # touching the bottom border
+        (5, 99, 11, 2),  # touching the right border
+        (30, 40, 9, 1),  # a lone square
     ]
     for top, left, size, levels in specs:
         boxes = []
@@ -320,3 +326,52 @@ def test_empty_and_cached_and_read_only():
         contours.parents[0] = 5
     assert holes_of(contours.parents, contours.depth, 0).dtype.kind == "i"
     assert len(shapes(contours.parents, contours.depth)) == int((contours.depth % 2 == 0).sum())
+
+
+# ----------------------------------------------------------------------------
+# shape_groups
+# ----------------------------------------------------------------------------
+
+
+def contained_in(outer_ring, point) -> bool:
+    return bool(winding_numbers([outer_ring], point[None])[0] != 0)
+
+
+@pytest.mark.parametrize("seed", range(6))
+@pytest.mark.parametrize("pad", [True, False])
+def test_shape_groups_put_each_hole_in_its_smallest_enclosing_outer_ring(seed, pad):
+    field = make_smooth_field((26, 30), seed)
+    contours = marching_squares(field, 0.2, pad=pad)
+    rings = contours.rings()
+    areas = [shoelace(ring) for ring in rings]
+    groups = shape_groups(contours)
+    listed = [k for group in groups for k in group]
+    assert len(listed) == len(set(listed))
+    expected = {k for k in range(len(contours)) if contours.closed[k] and areas[k] != 0}
+    assert set(listed) == expected
+    assert [group[0] for group in groups] == sorted(group[0] for group in groups)
+    for group in groups:
+        outer, holes = group[0], group[1:]
+        assert holes == sorted(holes)
+        assert all(areas[h] < 0 for h in holes)
+        if areas[outer] < 0:  # a hole with no enclosing outer ring
+            assert not holes and not pad
+            continue
+        for h in holes:
+            probe = rings[h][0]
+            assert contained_in(rings[outer], probe)
+            # No smaller outer ring contains it.
+            for k in expected:
+                if areas[k] > 0 and k != outer and contained_in(rings[k], probe):
+                    assert areas[k] > areas[outer]
+
+
+def test_shape_groups_with_all_rings_closed_are_the_shapes():
+    image = np.zeros((9, 9))
+    image[1:8, 1:8] = 1
+    image[3:6, 3:6] = 0
+    image[4, 4] = 1
+    contours = marching_squares(image, 0.5)
+    groups = shape_groups(contours)
+    assert groups == [[outer, *holes.tolist()] for outer, holes in contours.shapes()]
+    assert groups == [[0, 1], [2]]

@@ -1,0 +1,224 @@
+"""Small helpers on rings stored flat: ``vertices`` (N, 2) and ``offsets`` (R + 1,).
+
+Ring ``k`` is ``vertices[offsets[k]:offsets[k + 1]]``, without repeating its
+first vertex.  These helpers are written once here and used by every module
+that walks rings (results, hierarchy, bands, export, accuracy); they take
+plain arrays, so they work on a :class:`~marching_squares.Contours`, a
+:class:`~marching_squares.Band` or anything with the same attributes.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = [
+    "successors",
+    "ring_of_vertex",
+    "signed_areas",
+    "reversed_order",
+    "lattice_keys",
+    "at_inside_pixel",
+    "require_closed",
+]
+
+
+def successors(offsets) -> np.ndarray:
+    """Index of the next vertex of every vertex in its ring, wrapping around.
+
+    The last vertex of a ring is followed by the ring's first vertex (for an
+    open chain too: mask its last vertex if that edge must not count).
+
+    Parameters
+    ----------
+    offsets : array_like of int, shape (R + 1,)
+
+    Returns
+    -------
+    ndarray of int64, shape (N,)
+
+    Examples
+    --------
+    >>> successors([0, 3, 5]).tolist()
+    [1, 2, 0, 4, 3]
+    """
+    offsets = np.asarray(offsets, dtype=np.int64)
+    following = np.arange(1, int(offsets[-1]) + 1, dtype=np.int64)
+    nonempty = offsets[1:] > offsets[:-1]
+    following[offsets[1:][nonempty] - 1] = offsets[:-1][nonempty]
+    return following
+
+
+def ring_of_vertex(offsets) -> np.ndarray:
+    """The ring that each vertex belongs to.
+
+    Parameters
+    ----------
+    offsets : array_like of int, shape (R + 1,)
+
+    Returns
+    -------
+    ndarray of int64, shape (N,)
+
+    Examples
+    --------
+    >>> ring_of_vertex([0, 3, 5]).tolist()
+    [0, 0, 0, 1, 1]
+    """
+    lengths = np.diff(np.asarray(offsets, dtype=np.int64))
+    return np.repeat(np.arange(lengths.size, dtype=np.int64), lengths)
+
+
+def signed_areas(vertices, offsets) -> np.ndarray:
+    """Signed area of every ring by the shoelace formula.
+
+    Positive for a ring that runs counter-clockwise with the y axis up (an
+    outer boundary), negative for a clockwise one (a hole).  An open chain
+    is measured as if closed by the segment from its last vertex to its
+    first.
+
+    Parameters
+    ----------
+    vertices : array_like of float, shape (N, 2)
+    offsets : array_like of int, shape (R + 1,)
+
+    Returns
+    -------
+    ndarray of float64, shape (R,)
+
+    Examples
+    --------
+    >>> square = [[0, 0], [2, 0], [2, 2], [0, 2]]
+    >>> signed_areas(square, [0, 4]).tolist()
+    [4.0]
+    """
+    vertices = np.asarray(vertices, dtype=np.float64).reshape(-1, 2)
+    offsets = np.asarray(offsets, dtype=np.int64)
+    areas = np.zeros(offsets.size - 1)
+    nonempty = offsets[1:] > offsets[:-1]
+    if not nonempty.any():
+        return areas
+    x, y = vertices[:, 0], vertices[:, 1]
+    following = successors(offsets)
+    cross = x * y[following] - x[following] * y
+    areas[nonempty] = 0.5 * np.add.reduceat(cross, offsets[:-1][nonempty])
+    return areas
+
+
+def reversed_order(offsets) -> np.ndarray:
+    """The vertex order that reverses every ring in place.
+
+    ``vertices[reversed_order(offsets)]`` holds each ring backwards (its last
+    vertex first), with the ring boundaries unchanged; the signs of the
+    areas flip.
+
+    Parameters
+    ----------
+    offsets : array_like of int, shape (R + 1,)
+
+    Returns
+    -------
+    ndarray of int64, shape (N,)
+
+    Examples
+    --------
+    >>> reversed_order([0, 3, 5]).tolist()
+    [2, 1, 0, 4, 3]
+    """
+    offsets = np.asarray(offsets, dtype=np.int64)
+    ring = ring_of_vertex(offsets)
+    start, stop = offsets[:-1][ring], offsets[1:][ring]
+    return start + stop - 1 - np.arange(int(offsets[-1]), dtype=np.int64)
+
+
+def lattice_keys(vertices, width) -> tuple[np.ndarray, np.ndarray]:
+    """The vertices on the half-integer lattice and an integer key of each.
+
+    Vertices that several rings (or a ring twice) may share are pixel
+    centres or midpoints of grid edges: both coordinates are multiples of
+    1/2.  Comparing their integer keys finds coincident vertices exactly.
+
+    Parameters
+    ----------
+    vertices : array_like of float, shape (N, 2)
+        (x, y) within the image extent, ``0 <= x <= width - 1``.
+    width : int
+        The image width W; keys are unique for points within the image.
+
+    Returns
+    -------
+    indices : ndarray of int64
+        The vertices whose coordinates are both multiples of 1/2.
+    keys : ndarray of int64
+        ``2y * (2W + 1) + 2x`` of each: equal keys mean equal points.
+
+    Examples
+    --------
+    >>> indices, keys = lattice_keys([[0.5, 1.0], [0.3, 1.0], [1.0, 0.0]], 2)
+    >>> indices.tolist(), keys.tolist()
+    ([0, 2], [11, 2])
+    """
+    doubled = 2.0 * np.asarray(vertices, dtype=np.float64).reshape(-1, 2)
+    on_lattice = np.all(doubled == np.floor(doubled), axis=1)
+    indices = np.flatnonzero(on_lattice)
+    x2, y2 = doubled[indices, 0].astype(np.int64), doubled[indices, 1].astype(np.int64)
+    return indices, y2 * (2 * int(width) + 1) + x2
+
+
+def at_inside_pixel(x, y, inside) -> np.ndarray:
+    """Whether each point (x, y) is the centre of a pixel where `inside` is True.
+
+    Parameters
+    ----------
+    x, y : array_like of float, same shape
+        Points within the image.
+    inside : ndarray of bool, shape (H, W)
+
+    Returns
+    -------
+    ndarray of bool, the shape of `x`
+
+    Examples
+    --------
+    >>> inside = np.array([[True, False]])
+    >>> at_inside_pixel([0.0, 1.0, 0.5], [0.0, 0.0, 0.0], inside).tolist()
+    [True, False, False]
+    """
+    x, y = np.asarray(x, dtype=np.float64), np.asarray(y, dtype=np.float64)
+    centre = (x == np.floor(x)) & (y == np.floor(y))
+    result = np.zeros(x.shape, dtype=bool)
+    result[centre] = inside[y[centre].astype(np.int64), x[centre].astype(np.int64)]
+    return result
+
+
+def require_closed(closed, what: str) -> None:
+    """Raise the one "needs closed rings" error if some ring is an open chain.
+
+    Parameters
+    ----------
+    closed : array_like of bool, shape (R,)
+        Whether each ring is closed.
+    what : str
+        What needs them, as the subject of the message (``"to_svg"``,
+        ``"parents and depth"``, ...).
+
+    Raises
+    ------
+    ValueError
+        If some entry of `closed` is False; the message says how many and
+        what to call instead.
+
+    Examples
+    --------
+    >>> require_closed([True, True], "to_svg")
+    >>> require_closed([True, False], "to_svg")
+    Traceback (most recent call last):
+        ...
+    ValueError: to_svg needs closed rings, but 1 of the 2 rings are open chains cut at the image border; call marching_squares(..., pad=True) (the default) to close them
+    """  # noqa: E501
+    closed = np.asarray(closed, dtype=bool)
+    if not closed.all():
+        raise ValueError(
+            f"{what} needs closed rings, but {int((~closed).sum())} of the {closed.size} "
+            "rings are open chains cut at the image border; call "
+            "marching_squares(..., pad=True) (the default) to close them"
+        )
