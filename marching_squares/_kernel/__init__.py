@@ -1,0 +1,119 @@
+"""The fast path of :func:`marching_squares.marching_squares` (private).
+
+The same method as :mod:`marching_squares.reference`, written for speed:
+vectorized over all cells, edges and vertices, with no Python loop over
+them.  ``tests/test_kernel_matches_reference.py`` holds the two equal, ring
+for ring.  One module per concern, composed by :func:`contour` below:
+
+==================  =====================================================
+:mod:`.cells`       the padded mask, the crossed cells, their cases, saddles
+:mod:`.edge_codes`  an oriented edge as one integer: its cell and table entry
+:mod:`.linking`     the successor of every edge
+:mod:`.gluing`      the rings: the cycles of the successor array
+:mod:`.vertices`    every vertex on its grid edge, in ring order
+:mod:`.border`      ``pad=False``: rings cut open at the border
+:mod:`.cleanup`     coincident vertices merged, collapsed rings dropped
+:mod:`.pixels`      ``vertex_pixels``, derived on demand
+==================  =====================================================
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..contours import Contours
+from .border import split_at_border
+from .cells import PackedCases, crossed_cases, crossed_cells, padded_inside, saddle_joins
+from .cleanup import centre_positions, clean_rings, compact, kept_positions
+from .edge_codes import CASE_STRIDE, ENTRY_BITS, JOINED_STRIDE, SLOT_STRIDE
+from .gluing import glue_cycles, ring_seeds
+from .linking import link_edges
+from .pixels import VertexPixels, pixel_pairs
+from .vertices import place_vertices
+
+__all__ = ["contour", "STEPS"]
+
+#: The steps of :func:`contour`, in order; it reports the end of each.
+STEPS = (
+    "check input",  # marching_squares: as_image, as_iso, the saddle rule
+    "threshold",  # cells.padded_inside: values > iso into a padded mask
+    "crossed cells",  # cells.crossed_cells: cells with one to three inside corners
+    "cases",  # cells.crossed_cases: case numbers of the crossed cells
+    "saddles",  # cells.saddle_joins: cases 5 and 10 decided by the rule
+    "case table",  # edge_codes: every edge as one code, its cell and table entry
+    "link edges",  # linking.link_edges: the successor of every edge
+    "glue rings",  # gluing.glue_cycles: the cycles of the successor array
+    "interpolation",  # vertices.place_vertices: the vertices, in ring order
+    "border",  # border.split_at_border (pad=False): rings cut open
+    "clean up",  # cleanup.clean_rings: coincident vertices, collapsed rings
+    "result",  # the Contours, with vertex_pixels and cases made on demand
+)
+
+
+def contour(values, invalid, iso, rule, interpolate, pad, on_step) -> Contours:
+    """Run the kernel on checked input; see :func:`marching_squares.marching_squares`.
+
+    `values` is a C-contiguous (H, W) array with H, W >= 2, `invalid` its
+    mask of missing pixels or None, `rule` a :class:`~marching_squares.SaddleRule`.
+    ``on_step(name)`` is called after each of :data:`STEPS` but the first.
+    """
+    height, width = values.shape
+    flat_values = values.reshape(-1)
+    inside = padded_inside(values, iso, invalid)
+    cases_of_cells = PackedCases(inside[1:-1, 1:-1].view(bool))
+    on_step("threshold")
+    cells = crossed_cells(inside)
+    on_step("crossed cells")
+    if cells.size == 0:
+        return Contours.empty(values.shape, iso, rule.value, cases=cases_of_cells)
+    cases = crossed_cases(inside, cells)
+    on_step("cases")
+    saddle_at, joined = saddle_joins(cases, cells, flat_values, invalid, iso, rule, width + 2)
+    on_step("saddles")
+    code = _edge_codes(cells, cases, saddle_at, joined)
+    on_step("case table")
+    successor = link_edges(code, cells, width + 2)
+    on_step("link edges")
+    order, offsets = glue_cycles(successor, ring_seeds(cases, code, saddle_at))
+    del successor
+    on_step("glue rings")
+    vertices, near_centre, on_padding = place_vertices(
+        code, order, flat_values, invalid, iso, interpolate, width, height
+    )
+    on_step("interpolation")
+    if pad:
+        closed = np.ones(offsets.size - 1, dtype=bool)
+    else:
+        index, offsets, closed = split_at_border(offsets, on_padding)
+        vertices, near_centre, order = (
+            vertices.take(index, axis=0),
+            near_centre[index],
+            order[index],
+        )
+    on_step("border")
+    centre_at = centre_positions(vertices, near_centre)
+    centre_pixels = pixel_pairs(code.take(order[centre_at]), width, height)
+    kept, offsets, closed = clean_rings(vertices, centre_at, offsets, closed, width, height)
+    if kept is not None:
+        vertices = compact(vertices, kept)
+        survives, centre_at = kept_positions(centre_at, kept)
+        centre_pixels = centre_pixels[survives]
+    on_step("clean up")
+    pixels = VertexPixels(vertices, centre_at, centre_pixels, width)
+    result = Contours._from_kernel(
+        vertices, offsets, closed, pixels, cases_of_cells, iso, values.shape, rule.value
+    )
+    on_step("result")
+    return result
+
+
+def _edge_codes(cells, cases, saddle_at, joined) -> np.ndarray:
+    """Every edge as one code (:mod:`.edge_codes`): slot 0 of each crossed
+    cell, in cell order, then slot 1 of each saddle cell."""
+    n_cells = cells.size
+    code = np.empty(n_cells + saddle_at.size, dtype=np.int64)
+    slot0 = np.left_shift(cells, ENTRY_BITS, out=code[:n_cells])
+    slot0 += cases * np.uint8(CASE_STRIDE)
+    slot0[saddle_at] += JOINED_STRIDE * joined
+    code[n_cells:] = slot0[saddle_at] + SLOT_STRIDE
+    return code

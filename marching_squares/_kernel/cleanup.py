@@ -1,0 +1,178 @@
+"""The kernel's clean-up: merge coincident vertices, drop collapsed rings.
+
+Values exactly at iso, the border closure and missing pixels put vertices on
+pixel centres, where two consecutive vertices of a ring can coincide and a
+ring can collapse to fewer than three distinct points.  The rules are those
+of :mod:`marching_squares.reference.cleanup`; a test holds the two equal.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["centre_positions", "clean_rings", "compact", "kept_positions"]
+
+
+def centre_positions(vertices, near_centre) -> np.ndarray:
+    """The positions of the vertices that lie exactly on a pixel centre.
+
+    `near_centre` marks where the crossing fraction t is 0 or 1, or so close
+    to it that a coordinate may round to an integer
+    (:func:`.vertices.near_pixel_centre`); the coordinates confirm.
+    """
+    near_index = np.flatnonzero(near_centre)
+    near_xy = vertices[near_index]
+    return near_index[np.all(near_xy == np.rint(near_xy), axis=1)]
+
+
+def clean_rings(vertices, candidates, offsets, closed, width, height):
+    """Merge consecutive coincident vertices and drop collapsed rings.
+
+    Parameters are the vertices ring after ring, (N, 2) as (x, y), the
+    sorted positions of those on a pixel centre (`candidates`, from
+    :func:`centre_positions`), and the rings' `offsets` and `closed`.
+    Returns ``(kept, offsets, closed)``: `kept` is None when every vertex
+    stays, else the kept positions as ``(starts, stops)`` blocks (see
+    :func:`_take_intervals`); then the new `offsets` and `closed`.
+
+    Two vertices can only coincide on a pixel centre (values equal to iso,
+    border closure, missing pixels): distinct grid edges have disjoint
+    interiors.  So only the `candidates` are examined, each identified by
+    its pixel.  Closed rings need three distinct vertices, open chains two.
+    """
+    n = len(vertices)
+    if candidates.size == 0:
+        return None, offsets, closed
+    on_centre = np.zeros(n, dtype=bool)
+    on_centre[candidates] = True
+
+    def centre_pixel(position):
+        xy = np.rint(vertices[position]).astype(np.int64)
+        return xy[:, 1] * width + xy[:, 0]
+
+    lengths = np.diff(offsets)
+    ring = np.searchsorted(offsets, candidates, side="right") - 1
+    is_start = candidates == offsets[ring]
+    previous = np.where(is_start, offsets[ring + 1] - 1, candidates - 1)
+    has_previous = ~is_start | closed[ring]
+    pixel = centre_pixel(candidates)
+    duplicate = has_previous & on_centre[previous] & (pixel == centre_pixel(previous))
+    # An open chain that ends where it starts is a closed ring: drop its
+    # last kept vertex and close it.
+    open_rings = np.flatnonzero(~closed)
+    if open_rings.size:
+        first = offsets[open_rings]
+        last = offsets[open_rings + 1] - 1
+        last_kept = _before_trailing_run(candidates[duplicate], last)
+        returns = (last_kept > first) & on_centre[first] & on_centre[last_kept]
+        returns[returns] = centre_pixel(first[returns]) == centre_pixel(last_kept[returns])
+        if returns.any():
+            duplicate[np.searchsorted(candidates, last_kept[returns])] = True
+            closed = closed.copy()
+            closed[open_rings[returns]] = True
+
+    # Distinct points per ring: vertices off pixel centres are all distinct;
+    # count the distinct centres only where that could matter.
+    need = np.where(closed, 3, 2)
+    centre_count = np.bincount(ring, minlength=lengths.size)
+    off_centre = lengths - centre_count
+    suspect = (off_centre < need) & (centre_count > 0)
+    alive = (off_centre >= need) | suspect
+    if suspect.any():
+        pick = suspect[ring] & ~duplicate
+        stride = np.int64(width) * (height + 1)
+        key = np.unique(ring[pick] * stride + pixel[pick])
+        distinct = off_centre + np.bincount(key // stride, minlength=lengths.size)
+        alive &= distinct >= need
+    if not duplicate.any() and alive.all():
+        return None, offsets, closed
+
+    # Removed: the duplicates, and every vertex of a collapsed ring.  Their
+    # number is usually tiny, so the kept vertices are copied as blocks.
+    dead = np.flatnonzero(~alive)
+    duplicate &= alive[ring]  # a collapsed ring goes whole
+    removed_per_ring = np.bincount(ring[duplicate], minlength=lengths.size)
+    removed_per_ring[dead] = lengths[dead]
+    new_lengths = (lengths - removed_per_ring)[alive]
+    new_offsets = np.zeros(new_lengths.size + 1, dtype=np.int64)
+    np.cumsum(new_lengths, out=new_offsets[1:])
+    # Removed positions as sorted half-open intervals [start, stop).
+    starts = np.concatenate([candidates[duplicate], offsets[dead]])
+    stops = np.concatenate([candidates[duplicate] + 1, offsets[dead + 1]])
+    by_start = np.argsort(starts, kind="stable")
+    kept = _complement_intervals(starts[by_start], stops[by_start], n)
+    return kept, new_offsets, closed[alive]
+
+
+def _before_trailing_run(dropped, last):
+    """For each position in `last`, the last position not in `dropped` up to it.
+
+    `dropped` is sorted; a run of consecutive dropped positions ending at a
+    ring's last vertex is stepped over.
+    """
+    if dropped.size == 0:
+        return last
+    run_start = np.ones(dropped.size, dtype=bool)
+    run_start[1:] = dropped[1:] != dropped[:-1] + 1
+    run_first = dropped[run_start][np.cumsum(run_start) - 1]
+    at = np.minimum(np.searchsorted(dropped, last), dropped.size - 1)
+    return np.where(dropped[at] == last, run_first[at] - 1, last)
+
+
+def _complement_intervals(starts, stops, n):
+    """Kept [start, stop) blocks of 0..n once the given intervals are removed."""
+    kept_starts = np.concatenate([[0], stops])
+    kept_stops = np.concatenate([starts, [n]])
+    nonempty = kept_stops > kept_starts
+    return kept_starts[nonempty], kept_stops[nonempty]
+
+
+def compact(array, blocks):
+    """Keep the ``array[a:b]`` of the kept blocks, moved down in place.
+
+    Returns the front part of `array` (a view) that now holds them; `array`
+    itself is made read-only, so that the result cannot be written through
+    its base.  Few blocks are moved slice by slice (removed vertices are
+    usually a handful, so this beats copying everything); many are gathered
+    with one mask.
+    """
+    starts, stops = blocks
+    if starts.size > 64:
+        return _take_intervals(array, blocks)
+    line = array.reshape(-1)  # one dimension: NumPy then copies overlapping
+    row = line.size // len(array)  # data correctly without a temporary
+    size = 0
+    for start, stop in zip(starts.tolist(), stops.tolist(), strict=True):
+        if start != size:
+            line[size * row : (size + stop - start) * row] = line[start * row : stop * row]
+        size += stop - start
+    array.flags.writeable = False
+    return array[:size]
+
+
+def _take_intervals(array, blocks):
+    """Concatenate ``array[a:b]`` for the kept blocks, gathered with one mask."""
+    starts, stops = blocks
+    mask = np.zeros(len(array) + 1, dtype=np.int8)
+    np.add.at(mask, starts, 1)
+    np.add.at(mask, stops, -1)
+    return array[np.cumsum(mask[:-1]).astype(bool)]
+
+
+def kept_positions(positions, kept):
+    """Where the sorted ring `positions` went once :func:`compact` kept `kept`.
+
+    Returns ``(survives, new_positions)``: a mask of the positions that were
+    kept, and their new positions.  `kept` None means all stayed.
+    """
+    if kept is None:
+        return np.ones(positions.size, dtype=bool), positions
+    starts, stops = kept
+    if starts.size == 0:  # nothing kept
+        return np.zeros(positions.size, dtype=bool), positions[:0]
+    block = np.searchsorted(stops, positions, side="right")
+    block_clipped = np.minimum(block, starts.size - 1)
+    survives = (block < starts.size) & (positions >= starts.take(block_clipped))
+    before = np.concatenate([[0], np.cumsum(stops - starts)])  # kept positions before each block
+    block = block_clipped[survives]
+    return survives, positions[survives] - starts.take(block) + before.take(block)

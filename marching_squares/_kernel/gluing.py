@@ -1,0 +1,105 @@
+"""Step 5 of the kernel: glue the linked edges into rings.
+
+The successor array of :mod:`.linking` is a permutation (with the mask
+padded, every vertex has exactly one edge out and one in), so the rings are
+its cycles.  They are walked by one call of SciPy's compiled depth-first
+traversal, started from one seed edge per ring, in O(E).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import depth_first_order
+
+from .edge_codes import RING_SEED, SEED_CASES, entry_of
+
+__all__ = ["glue_cycles", "ring_seeds"]
+
+
+def ring_seeds(cases, code, saddle_at) -> np.ndarray:
+    """The edges that may start a ring (:data:`.edge_codes.RING_SEED`), in order.
+
+    They are all slot-0 edges: those of the non-saddle cases whose edge is a
+    seed, and of the saddle cells whose slot-0 edge is one.
+    """
+    seed = np.zeros(cases.size, dtype=bool)
+    for case in SEED_CASES:
+        seed |= cases == case
+    seed[saddle_at] = RING_SEED.take(entry_of(code[saddle_at]))
+    return np.flatnonzero(seed)
+
+
+def glue_cycles(successor: np.ndarray, starts=None) -> tuple[np.ndarray, np.ndarray]:
+    """The rings of a permutation: its cycles, walked by one depth-first search.
+
+    Parameters
+    ----------
+    successor : ndarray of int, shape (N,)
+        A permutation.
+    starts : ndarray of int, optional
+        Vertices such that every cycle contains at least one of them (the
+        kernel passes one candidate per ring, see Notes).  Default: all.
+
+    Returns
+    -------
+    order : ndarray of int32, shape (N,)
+        The vertices ring after ring; each ring starts at its first vertex
+        in `starts`, and the rings are in the order of those vertices.
+    offsets : ndarray of int64, shape (R + 1,)
+
+    Notes
+    -----
+    The graph is the permutation plus a spine of auxiliary nodes, one per
+    start candidate: spine node k points first at candidate k, then at spine
+    node k + 1.  Depth-first search from spine node 0 therefore walks each
+    cycle completely, from the first candidate on it, before it moves on.
+    It lists spine node k just before it steps down to candidate k, so the
+    rings start exactly where a vertex follows a spine node in its visiting
+    order: the ring boundaries come without a look at the successors.
+
+    In marching squares every ring has such a candidate among the edges
+    that run from a cell's bottom side to its right side or back: in the
+    ring's top row, its leftmost cell cannot be left through the top or the
+    left side.  Passing only those (about one edge in seven) keeps the graph
+    small.
+
+    The arrays are passed to SciPy as it works on them (int32 indices,
+    float64 weights), so that it converts nothing; the weights, which the
+    traversal never reads, are one value broadcast to every edge.
+
+    Examples
+    --------
+    >>> order, offsets = glue_cycles(np.array([2, 0, 1, 3, 5, 4], dtype=np.int32))
+    >>> order.tolist(), offsets.tolist()
+    ([0, 2, 1, 3, 4, 5], [0, 3, 4, 6])
+    """
+    n = successor.size
+    if starts is None:
+        starts = np.arange(n)
+    m = starts.size
+    indices = np.empty(n + 2 * m - 1, dtype=np.int32)
+    indices[:n] = successor
+    spine = indices[n:]
+    spine[0::2] = starts
+    spine[1::2] = np.arange(n + 1, n + m, dtype=np.int32)
+    indptr = np.arange(n + m + 1, dtype=np.int32)  # one edge per vertex ...
+    indptr[n + 1 :] = np.arange(n + 2, n + 2 * m + 1, 2, dtype=np.int32)  # two per spine node
+    indptr[-1] = indices.size
+    weights = np.broadcast_to(np.float64(1.0), indices.shape)
+    graph = csr_matrix((weights, indices, indptr), shape=(n + m, n + m))
+    nodes = depth_first_order(graph, n, directed=True, return_predecessors=False)
+    is_vertex = nodes < n
+    order = nodes[is_vertex]
+    if order.size != n:
+        raise RuntimeError("ring traversal failed: a ring has no start candidate")
+    # A ring starts at each vertex listed right after spine node k; before
+    # it come spine nodes 0..k, so it sits k + 1 places earlier in `order`.
+    after_spine = np.flatnonzero(is_vertex[1:] > is_vertex[:-1]) + 1
+    offsets = np.empty(after_spine.size + 1, dtype=np.int64)
+    np.subtract(after_spine, nodes[after_spine - 1] - (n - 1), out=offsets[:-1])
+    offsets[-1] = n
+    # Invariant: every ring closes on itself (R checks, cheap).
+    if np.any(successor[order[offsets[1:] - 1]] != order[offsets[:-1]]):
+        raise RuntimeError("ring traversal failed: a ring does not close on itself")
+    return order, offsets

@@ -1,0 +1,195 @@
+"""Step 4 of the kernel: place every vertex on its grid edge, in ring order.
+
+The vertex of an edge lies on the grid edge of the side where the edge
+starts, between that side's outside corner and its inside corner, at the
+fraction ``t = (iso - v_out) / (v_in - v_out)`` from the outside corner; the
+rules for non-finite values, missing pixels and the padding are those of
+:func:`marching_squares.reference.interpolation.edge_fraction`, and a test
+holds the two equal.
+"""
+
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+
+from .blocks import blocks
+from .edge_codes import EDGE_TABLES, cell_of, entry_of
+
+__all__ = ["place_vertices", "edge_pixels", "edge_fraction", "QUIET"]
+
+#: The floating point errors that :func:`edge_fraction` expects and handles.
+QUIET = {"invalid": "ignore", "divide": "ignore", "over": "ignore"}
+
+_CENTRE_TOLERANCE = 4 * np.finfo(np.float64).eps
+
+
+def edge_fraction(value_out, value_in, iso, interpolate):
+    """Where the iso line crosses each grid edge, from its outside end.
+
+    For float64 arrays, under ``np.errstate(**QUIET)`` (the kernel calls it
+    block after block inside one ``errstate``).  `value_out` NaN means a
+    missing or padding pixel: the vertex goes on the inside pixel, t = 1.
+
+    Examples
+    --------
+    >>> with np.errstate(**QUIET):
+    ...     edge_fraction(np.array([1.0, np.nan, 1.5]), np.array([3.0, 2.0, 2.0]), 1.5, True)
+    array([0.25, 1.  , 0.  ])
+    """
+    if not interpolate:
+        return np.where(np.isnan(value_out), 1.0, 0.5)
+    t = np.subtract(iso, value_out)
+    t /= value_in - value_out
+    # With value_out <= iso < value_in the result is finite or NaN (never
+    # inf), and finite values lie in [0, 1]: one sum detects any NaN.
+    if np.isnan(np.add.reduce(t)):
+        bad = np.isnan(t)
+        # Only the edges with a non-finite end or iso end up here.
+        out, inn = value_out[bad], value_in[bad]
+        fixed = np.where(out == -np.inf, np.where(inn == np.inf, 0.5, 1.0), 0.0)
+        fixed[np.isnan(out)] = 1.0
+        fixed[out == iso] = 0.0
+        t[bad] = fixed
+    return t
+
+
+def place_vertices(code, order, flat_values, invalid, iso, interpolate, width, height):
+    """Step 4: the vertex of every edge, in ring order.
+
+    Parameters
+    ----------
+    code : ndarray of int64, shape (E,)
+        The edges as edge codes (:mod:`.edge_codes`).
+    order : ndarray of int, shape (N,)
+        The edges ring after ring.
+    flat_values : ndarray, shape (H * W,)
+        The image.
+    invalid : ndarray of bool, shape (H, W), or None
+        Missing pixels.
+    iso, interpolate : float, bool
+        As for :func:`marching_squares`.
+    width, height : int
+        The image shape.
+
+    Returns
+    -------
+    vertices : ndarray of float64, shape (N, 2)
+        (x, y) of each vertex.
+    near_centre : ndarray of bool, shape (N,)
+        Where the vertex may lie on a pixel centre (see :func:`.cleanup.clean_rings`).
+    on_padding : ndarray of bool, shape (N,)
+        Where the vertex's outside pixel is padding.
+
+    Notes
+    -----
+    The edges are taken in blocks of ring positions that fit the CPU cache:
+    each block's temporaries stay there instead of streaming full-size
+    arrays through memory, and only the three results are full size.
+    """
+    n_vertices = order.size
+    vertices = np.empty((n_vertices, 2))
+    near_centre = np.empty(n_vertices, dtype=bool)
+    on_padding = np.empty(n_vertices, dtype=bool)
+    tables = vertex_tables(width)
+    tolerance = _CENTRE_TOLERANCE * (max(width, height) + 1)
+    with np.errstate(**QUIET):  # the NaN and inf that edge_fraction handles
+        for block in blocks(n_vertices):
+            edges = order[block].astype(np.intp)  # NumPy's take converts other indices slowly
+            padding = on_padding[block]
+            flat_out, flat_in, row, col, entry = edge_pixels(
+                code.take(edges), tables, width, height, padding
+            )
+            value_in = flat_values.take(flat_in).astype(np.float64, copy=False)
+            value_out = flat_values.take(flat_out).astype(np.float64, copy=False)
+            if padding.any():
+                value_out[padding] = np.nan  # padding: the vertex goes on the valid pixel
+            if invalid is not None:
+                value_out[invalid.reshape(-1)[flat_out]] = np.nan
+            t = edge_fraction(value_out, value_in, iso, interpolate)
+            x, y = vertices[block, 0], vertices[block, 1]
+            np.multiply(t, tables["in_dcol"].take(entry), out=x)
+            x += col
+            np.multiply(t, tables["in_drow"].take(entry), out=y)
+            y += row
+            near_pixel_centre(t, tolerance, out=near_centre[block])
+    return vertices, near_centre, on_padding
+
+
+@functools.lru_cache(maxsize=16)
+def vertex_tables(width: int) -> dict[str, np.ndarray]:
+    """The per-entry edge tables of step 4, for an image of this width.
+
+    ``out_offset`` is the padded flat offset from corner D to the outside
+    corner of the edge's starting side, less one padded row; ``in_step`` is
+    the unpadded flat step from there to the inside corner, ``in_drow`` and
+    ``in_dcol`` that step as float64 row and column offsets (-1, 0 or 1).
+    Cached per width: the tables are read only.
+    """
+    padded_width = np.intp(width + 2)
+    tables = {
+        "out_offset": (EDGE_TABLES["out_row"] - 1) * padded_width + EDGE_TABLES["out_col"],
+        "in_step": EDGE_TABLES["in_drow"] * np.intp(width) + EDGE_TABLES["in_dcol"],
+        "in_drow": EDGE_TABLES["in_drow"].astype(np.float64),
+        "in_dcol": EDGE_TABLES["in_dcol"].astype(np.float64),
+    }
+    for table in tables.values():
+        table.flags.writeable = False
+    return tables
+
+
+def edge_pixels(code, tables, width, height, on_padding):
+    """The two pixels of the grid edge on which each edge's vertex lies.
+
+    Parameters
+    ----------
+    code : ndarray of int64
+        Edges as edge codes (:mod:`.edge_codes`).
+    tables : dict
+        From :func:`_vertex_tables`.
+    width, height : int
+        The image shape.
+    on_padding : ndarray of bool, like `code`
+        Filled with True where the outside pixel is padding.
+
+    Returns
+    -------
+    flat_out, flat_in : ndarray of int64
+        Unpadded flat indices of the outside and the inside pixel; where the
+        outside pixel is padding, `flat_out` is the inside pixel too.
+    row, col : ndarray of int64
+        Row and column of the outside pixel (-1 or H, W on the padding).
+    entry : ndarray of int64
+        The table entries.
+    """
+    entry = entry_of(code)
+    padded_width = width + 2
+    # The outside corner's padded flat index, less one padded row: floor
+    # division then gives its unpadded row directly (its column is >= 0).
+    pixel = cell_of(code)
+    pixel += tables["out_offset"].take(entry)
+    row = pixel // padded_width
+    col = np.multiply(row, -padded_width)
+    col += pixel
+    col -= 1
+    np.greater_equal(row.view(np.uint64), height, out=on_padding)
+    on_padding |= col.view(np.uint64) >= width
+    flat_out = np.multiply(row, width, out=pixel)
+    flat_out += col
+    flat_in = tables["in_step"].take(entry)
+    flat_in += flat_out
+    if on_padding.any():
+        np.copyto(flat_out, flat_in, where=on_padding)
+    return flat_out, flat_in, row, col, entry
+
+
+def near_pixel_centre(t, tolerance, out):
+    """Where t is 0 or 1, or so close to it that the vertex may be on a pixel centre.
+
+    `tolerance` is ``_CENTRE_TOLERANCE * (max(width, height) + 1)``: a
+    coordinate that large absorbs a t that small.
+    """
+    np.less_equal(t, tolerance, out=out)
+    out |= t >= 1.0 - tolerance
+    return out
