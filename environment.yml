@@ -1,27 +1,35 @@
-# Conda / Binder environment for the marching-squares tutorial.
-# Keep in sync with pyproject.toml: tests/test_environment.py checks the package set,
-# the lower bounds and the Python pin.
+# Conda / Binder environment for the marching-squares tutorial and its tests.
+# Keep in sync with pyproject.toml: it holds the core dependencies plus the
+# `notebooks` and `test` extras (which include `plot`, `geo` and `cli`), with the
+# same bounds; tests/test_environment.py checks the package set, the bounds and
+# the Python pin.
 name: marching-squares
 channels:
   - conda-forge
 dependencies:
   - python>=3.10
+  # core
   - numpy>=1.26
   - scipy>=1.11
+  # plot, geo, cli
   - matplotlib>=3.8
+  - shapely>=2.1
   - pillow>=9
+  # notebooks
   - jupyterlab>=4.0
   - ipywidgets>=8.1
   - ipykernel>=6.25
+  - contourpy>=1.2
+  - scikit-image>=0.22
+  - imageio-ffmpeg>=0.4.9
+  # test
   - pytest>=7.4
   - nbval>=0.11
   - hypothesis>=6.90
-  - scikit-image>=0.22
-  - contourpy>=1.2
-  - shapely>=2.1
   - nbformat>=5.9
-  - imageio-ffmpeg>=0.4.9
   - playwright>=1.40
+  - pyyaml>=6.0
+  - ruff>=0.17,<0.18
   - pip
   - pip:
       - -e .

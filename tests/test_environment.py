@@ -1,14 +1,12 @@
 """environment.yml (conda, Binder) must say what pyproject.toml says.
 
-Same package set (runtime dependencies plus the ``notebooks`` and ``test``
-extras, pip names mapped to conda-forge names), the same lower bounds, the
-Python pin equal to ``requires-python``, the conda-forge channel, the
-environment name, and an editable install of the package itself through pip.
-
-The YAML file is read by a tiny parser written for its simple shape (a
-mapping of scalars and block lists, one nested ``pip:`` list), so PyYAML is
-not a test dependency; when PyYAML happens to be installed, the tiny parser
-is checked against it.
+The conda environment is the core dependencies plus the ``notebooks`` and
+``test`` extras of pyproject.toml, with the extras that those name
+(``marching-squares[plot,geo,cli]``) expanded: the same packages (pip names
+mapped to conda-forge names), the same version bounds, the Python pin equal
+to ``requires-python``, the conda-forge channel, the environment's name, and
+an editable install of the package itself through pip.  Both files are read
+with real parsers: PyYAML (the ``test`` extra) and tomllib.
 """
 
 from __future__ import annotations
@@ -17,6 +15,7 @@ import re
 from pathlib import Path
 
 import pytest
+import yaml
 
 try:  # Python >= 3.11
     import tomllib
@@ -33,110 +32,93 @@ PIP_TO_CONDA: dict[str, str] = {}
 #: Packages the conda file lists for conda's own sake, not from pyproject.
 CONDA_ONLY = {"python", "pip"}
 
+#: The extras the conda environment stands for.
+ENVIRONMENT_EXTRAS = ("notebooks", "test")
 
-def parse_simple_yaml(text: str):
-    """Parse the subset of YAML environment.yml uses.
-
-    Top-level ``key: value`` and ``key:`` followed by a block list of
-    ``- item`` lines; a list item may itself be ``name:`` followed by a more
-    deeply indented block list (conda's ``- pip:``).  Comments and blank
-    lines are ignored.
-    """
-    result: dict[str, object] = {}
-    current_list = None  # the top-level list being filled
-    nested = None  # the nested list of a "- name:" item
-    nested_indent = None
-    for raw in text.splitlines():
-        line = raw.split(" #")[0].rstrip() if not raw.lstrip().startswith("#") else ""
-        if not line.strip():
-            continue
-        indent = len(line) - len(line.lstrip())
-        body = line.strip()
-        if indent == 0:
-            key, _, value = body.partition(":")
-            assert _, f"not a mapping line: {raw!r}"
-            value = value.strip()
-            if value:
-                result[key.strip()] = value
-                current_list = None
-            else:
-                current_list = []
-                result[key.strip()] = current_list
-            nested = None
-            continue
-        assert body.startswith("- "), f"unsupported line: {raw!r}"
-        item = body[2:].strip()
-        if nested is not None and indent > nested_indent:
-            nested.append(item)
-            continue
-        assert current_list is not None, f"list item outside a list: {raw!r}"
-        if item.endswith(":"):
-            nested = []
-            nested_indent = indent
-            current_list.append({item[:-1].strip(): nested})
-        else:
-            nested = None
-            current_list.append(item)
-    return result
+REQUIREMENT = re.compile(r"\s*([A-Za-z0-9_.\-]+)\s*(?:\[([^\]]*)\])?\s*(.*?)\s*")
 
 
-def split_spec(spec: str) -> tuple[str, str]:
-    """'numpy>=1.26' -> ('numpy', '>=1.26'); names normalised (PEP 503)."""
-    match = re.fullmatch(r"\s*([A-Za-z0-9_.\-]+)\s*(\[[^\]]*\])?\s*(.*?)\s*", spec)
+def normalise(name: str) -> str:
+    """PEP 503 name normalisation: 'Scikit_Image' -> 'scikit-image'."""
+    return re.sub(r"[-_.]+", "-", name).lower()
+
+
+def split_spec(spec: str) -> tuple[str, list[str], str]:
+    """'pkg[a,b]>=1.2' -> ('pkg', ['a', 'b'], '>=1.2'); markers are dropped."""
+    match = REQUIREMENT.fullmatch(spec.split(";")[0])
     assert match, f"cannot parse requirement {spec!r}"
-    name = re.sub(r"[-_.]+", "-", match.group(1)).lower()
-    return name, match.group(3).replace(" ", "")
+    extras = [extra.strip() for extra in (match.group(2) or "").split(",") if extra.strip()]
+    return normalise(match.group(1)), extras, match.group(3).replace(" ", "")
 
 
-@pytest.fixture(scope="module")
-def environment():
-    return parse_simple_yaml(ENVIRONMENT.read_text(encoding="utf-8"))
+def expand_extras(project: dict, extras) -> list[str]:
+    """The requirements of ``extras``, with self-references replaced by their content."""
+    own = normalise(project["name"])
+    table = project.get("optional-dependencies", {})
+    seen: set[str] = set()
+    specs: list[str] = []
+    pending = list(extras)
+    while pending:
+        extra = pending.pop()
+        if extra in seen:
+            continue
+        assert extra in table, f"pyproject.toml names an unknown extra {extra!r}"
+        seen.add(extra)
+        for spec in table[extra]:
+            name, nested, _ = split_spec(spec)
+            if name == own:
+                pending.extend(nested)
+            else:
+                specs.append(spec)
+    return specs
 
 
-@pytest.fixture(scope="module")
-def project():
-    return tomllib.loads(PYPROJECT.read_text(encoding="utf-8"))["project"]
-
-
-def pyproject_requirements(project) -> dict[str, str]:
-    """Runtime + notebooks + test requirements; self-references left out."""
-    specs = list(project["dependencies"])
-    extras = project.get("optional-dependencies", {})
-    for extra in ("notebooks", "test"):
-        specs += extras.get(extra, [])
-    own = split_spec(project["name"])[0]
+def as_requirements(specs) -> dict[str, str]:
+    """Requirement strings -> {name: bound}; one package may not have two bounds."""
     requirements: dict[str, str] = {}
     for spec in specs:
-        name, bound = split_spec(spec.split(";")[0])
-        if name == own:
-            continue
+        name, _, bound = split_spec(spec)
+        name = PIP_TO_CONDA.get(name, name)
         assert requirements.get(name, bound) == bound, f"{name} has two different bounds"
-        requirements[PIP_TO_CONDA.get(name, name)] = bound
-    return requirements
-
-
-def conda_requirements(environment) -> dict[str, str]:
-    requirements = {}
-    for item in environment["dependencies"]:
-        if isinstance(item, dict):
-            continue
-        name, bound = split_spec(item)
         requirements[name] = bound
     return requirements
 
 
-def test_parser_handles_the_file_shape():
-    text = "name: x\nchannels:\n  - a\n# c\ndependencies:\n  - p>=1\n  - pip:\n      - -e .\n"
-    assert parse_simple_yaml(text) == {
-        "name": "x",
-        "channels": ["a"],
-        "dependencies": ["p>=1", {"pip": ["-e ."]}],
+@pytest.fixture(scope="module")
+def environment() -> dict:
+    return yaml.safe_load(ENVIRONMENT.read_text(encoding="utf-8"))
+
+
+@pytest.fixture(scope="module")
+def project() -> dict:
+    return tomllib.loads(PYPROJECT.read_text(encoding="utf-8"))["project"]
+
+
+def pyproject_requirements(project) -> dict[str, str]:
+    """Core + the environment's extras, fully expanded."""
+    return as_requirements(project["dependencies"] + expand_extras(project, ENVIRONMENT_EXTRAS))
+
+
+def conda_requirements(environment) -> dict[str, str]:
+    return as_requirements(item for item in environment["dependencies"] if isinstance(item, str))
+
+
+def test_expand_extras_follows_self_references():
+    project = {
+        "name": "Demo_Pkg",
+        "optional-dependencies": {
+            "a": ["x>=1"],
+            "b": ["demo-pkg[a]", "y>=2"],
+            "c": ["demo.pkg[b,a]", "z"],
+        },
     }
+    assert sorted(expand_extras(project, ["c"])) == ["x>=1", "y>=2", "z"]
 
 
-def test_parser_agrees_with_pyyaml_when_available(environment):
-    yaml = pytest.importorskip("yaml")
-    assert yaml.safe_load(ENVIRONMENT.read_text(encoding="utf-8")) == environment
+def test_split_spec_reads_names_extras_and_bounds():
+    assert split_spec("Scikit_Image >= 0.22") == ("scikit-image", [], ">=0.22")
+    assert split_spec("ruff>=0.17,<0.18") == ("ruff", [], ">=0.17,<0.18")
+    assert split_spec('m-s[plot, geo]; python_version>"3"') == ("m-s", ["plot", "geo"], "")
 
 
 def test_name_and_channel(environment):
@@ -144,26 +126,40 @@ def test_name_and_channel(environment):
     assert environment["channels"] == ["conda-forge"]
 
 
-def test_same_packages_and_lower_bounds(environment, project):
-    conda = conda_requirements(environment)
+def test_same_packages_and_bounds(environment, project):
+    conda = {k: v for k, v in conda_requirements(environment).items() if k not in CONDA_ONLY}
     pip = pyproject_requirements(project)
-    conda_packages = {k: v for k, v in conda.items() if k not in CONDA_ONLY}
-    assert set(conda_packages) == set(pip), (
-        f"only in environment.yml: {sorted(set(conda_packages) - set(pip))}; "
-        f"only in pyproject.toml: {sorted(set(pip) - set(conda_packages))}"
+    assert set(conda) == set(pip), (
+        f"only in environment.yml: {sorted(set(conda) - set(pip))}; "
+        f"only in pyproject.toml: {sorted(set(pip) - set(conda))}"
     )
     for name, bound in pip.items():
-        assert conda_packages[name] == bound, f"{name}: {conda_packages[name]!r} != {bound!r}"
+        assert conda[name] == bound, f"{name}: {conda[name]!r} != {bound!r}"
         assert bound.startswith(">="), f"{name} should have a lower bound, got {bound!r}"
 
 
+def test_core_is_numpy_and_scipy(project):
+    assert sorted(as_requirements(project["dependencies"])) == ["numpy", "scipy"]
+
+
+def test_every_extra_resolves(project):
+    for extra in project["optional-dependencies"]:
+        assert expand_extras(project, [extra]), f"extra {extra!r} installs nothing"
+
+
+def test_all_extra_covers_every_other_extra(project):
+    extras = set(project["optional-dependencies"]) - {"all"}
+    everything = as_requirements(expand_extras(project, ["all"]))
+    for extra in extras:
+        missing = set(as_requirements(expand_extras(project, [extra]))) - set(everything)
+        assert not missing, f"'all' lacks {sorted(missing)} of extra {extra!r}"
+
+
 def test_python_pin_equals_requires_python(environment, project):
-    conda = conda_requirements(environment)
-    assert conda["python"] == project["requires-python"].replace(" ", "")
+    assert conda_requirements(environment)["python"] == project["requires-python"].replace(" ", "")
 
 
 def test_package_itself_installed_editable_with_pip(environment):
-    conda = conda_requirements(environment)
-    assert "pip" in conda
+    assert "pip" in conda_requirements(environment)
     nested = [item for item in environment["dependencies"] if isinstance(item, dict)]
     assert nested == [{"pip": ["-e ."]}]
