@@ -8,8 +8,8 @@ from the repository root to write every figure into ``figures/``::
     python -m marching_squares.figures --out /tmp/figs --list
 
 This module only composes the drawing functions of
-:mod:`marching_squares.plotting` with the test images of
-:mod:`marching_squares.shapes` and writes the files.  The output is
+:mod:`marching_squares.viz` with the test images of
+:mod:`marching_squares.samples` and writes the files.  The output is
 deterministic: SVGs carry no date and a fixed id salt, so two runs give
 byte-identical files; PNGs carry no software tag; the animation is seeded.
 
@@ -31,13 +31,13 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from . import plotting as msp
-from . import shapes
+from . import marching_squares, samples
+from . import viz as msp
 from .case_table import SADDLE_CASES
-from .dual_grid import cell_cases
+from .hierarchy import shape_groups
 from .metaballs import DEFAULT_ISO, Metaballs
-from .pipeline import marching_squares
-from .threshold import threshold
+from .reference.cells import cell_cases
+from .reference.threshold import threshold
 
 __all__ = ["FIGURES", "figure_names", "generate", "main"]
 
@@ -83,20 +83,43 @@ _MARGIN = 0.55
 
 
 def _worked():
-    image = shapes.worked_example()
-    return image, shapes.WORKED_EXAMPLE_ISO
+    image = samples.worked_example()
+    return image, samples.WORKED_EXAMPLE_ISO
 
 
 def _legend_dots(ax, iso, ncol=2):
     """Legend for the inside / outside dots below an axes."""
     handles = [
-        Line2D([], [], marker="o", linestyle="", markerfacecolor="black",
-               markeredgecolor="black", markersize=8, label=f"inside (> {iso:g})"),
-        Line2D([], [], marker="o", linestyle="", markerfacecolor="white",
-               markeredgecolor="black", markersize=8, label=f"outside (\u2264 {iso:g})"),
+        Line2D(
+            [],
+            [],
+            marker="o",
+            linestyle="",
+            markerfacecolor="black",
+            markeredgecolor="black",
+            markersize=8,
+            label=f"inside (> {iso:g})",
+        ),
+        Line2D(
+            [],
+            [],
+            marker="o",
+            linestyle="",
+            markerfacecolor="white",
+            markeredgecolor="black",
+            markersize=8,
+            label=f"outside (\u2264 {iso:g})",
+        ),
     ]
-    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.0),
-              ncol=ncol, frameon=False, handletextpad=0.3, columnspacing=1.5)
+    ax.legend(
+        handles=handles,
+        loc="upper center",
+        bbox_to_anchor=(0.5, 0.0),
+        ncol=ncol,
+        frameon=False,
+        handletextpad=0.3,
+        columnspacing=1.5,
+    )
 
 
 def _step_axes(width=5.2, height=4.6):
@@ -108,8 +131,16 @@ def _step_axes(width=5.2, height=4.6):
 def _faint_values(ax, image, offset=(0.0, -0.3)):
     """Pixel values in small grey type next to each pixel centre."""
     for (r, c), value in np.ndenumerate(image):
-        ax.text(c + offset[0], r + offset[1], f"{value:.1f}", ha="center", va="center",
-                fontsize=7.5, color="0.4", zorder=5)
+        ax.text(
+            c + offset[0],
+            r + offset[1],
+            f"{value:.1f}",
+            ha="center",
+            va="center",
+            fontsize=7.5,
+            color="0.4",
+            zorder=5,
+        )
 
 
 # -- the figures -------------------------------------------------------------
@@ -117,8 +148,8 @@ def _faint_values(ax, image, offset=(0.0, -0.3)):
 
 def fig_bunny_conc(path: Path) -> Path:
     """Field | thresholded mask | filled polygon over the field."""
-    field = shapes.bunny((64, 64))
-    iso = shapes.BUNNY_ISO
+    field = samples.bunny((64, 64))
+    iso = samples.BUNNY_ISO
     contours = marching_squares(field, iso)
     fig = _figure(12.0, 4.3)
     axes = fig.subplots(1, 3)
@@ -127,12 +158,14 @@ def fig_bunny_conc(path: Path) -> Path:
         msp.image_axes(ax, field.shape)
         ax.set_title(title)
     msp.plot_field(axes[0], field, cmap="magma")
-    msp.plot_mask(axes[1], threshold(field, iso), style="image", inside_color="0.1",
-                  outside_color="white")
+    msp.plot_mask(
+        axes[1], threshold(field, iso), style="image", inside_color="0.1", outside_color="white"
+    )
     msp.draw_image_outline(axes[1], field.shape, linewidth=1.0)
     msp.plot_field(axes[2], field, cmap="magma")
-    msp.plot_contours(axes[2], contours, color=msp.INSIDE_COLOR, alpha=0.85,
-                      edgecolor="white", linewidth=1.5)
+    msp.plot_contours(
+        axes[2], contours, color=msp.INSIDE_COLOR, alpha=0.85, edgecolor="white", linewidth=1.5
+    )
     return _save(fig, path, dpi=100)
 
 
@@ -145,24 +178,49 @@ def fig_cases(path: Path) -> Path:
         row, col = divmod(case, 4)
         saddle = case in SADDLE_CASES
         label = f"{case} = {case:04b}" + ("\nseparate" if saddle else "")
-        msp.plot_case_glyph(ax, case, joined=False, origin=(col * step, row * step),
-                            label=label, fontsize=10, dot_size=55)
+        msp.plot_case_glyph(
+            ax,
+            case,
+            joined=False,
+            origin=(col * step, row * step),
+            label=label,
+            fontsize=10,
+            dot_size=55,
+        )
     # The other option of the two saddle cases, in a column of their own.
     x_extra = 4 * step + 0.45
     for k, case in enumerate(SADDLE_CASES):
-        msp.plot_case_glyph(ax, case, joined=True, origin=(x_extra, (1 + k) * step),
-                            label=f"{case} = {case:04b}\njoined", fontsize=10, dot_size=55)
+        msp.plot_case_glyph(
+            ax,
+            case,
+            joined=True,
+            origin=(x_extra, (1 + k) * step),
+            label=f"{case} = {case:04b}\njoined",
+            fontsize=10,
+            dot_size=55,
+        )
     ax.plot([x_extra - 0.25] * 2, [-0.7, 4 * step - 0.55], color="0.75", linewidth=1)
-    ax.text(x_extra + 0.5, 0.5, "saddles:\nthe other\noption", ha="center", va="center",
-            fontsize=10, color="0.3")
     ax.text(
-        -0.3, 4 * step - 0.45,
+        x_extra + 0.5,
+        0.5,
+        "saddles:\nthe other\noption",
+        ha="center",
+        va="center",
+        fontsize=10,
+        color="0.3",
+    )
+    ax.text(
+        -0.3,
+        4 * step - 0.45,
         "Black corner: inside (value > iso); white: outside.  The binary digits are the "
         "corners D C B A,\nwith a 1 for an outside corner, so case = "
         "8\u00b7D + 4\u00b7C + 2\u00b7B + 1\u00b7A.  "
         "Edges keep the inside (blue) on their\nleft in the (x, y) frame, which looks like "
         "the right as displayed here, with y pointing down.",
-        ha="left", va="top", fontsize=9, color="0.3",
+        ha="left",
+        va="top",
+        fontsize=9,
+        color="0.3",
     )
     ax.set_xlim(-0.35, x_extra + 1.3)
     ax.set_ylim(4 * step + 0.2, -0.85)
@@ -176,11 +234,24 @@ def fig_cell_vertex_order(path: Path) -> Path:
     fig = _figure(4.2, 4.4)
     ax = fig.add_subplot()
     msp.plot_cell_order(ax, fontsize=12)
-    ax.text(0.5, 0.5, "counter-\nclockwise\nas displayed", ha="center", va="center",
-            fontsize=9, color="0.4")
-    ax.text(0.5, 1.6, "side k runs from corner k to corner k + 1:\n"
-            "0 bottom, 1 right, 2 top, 3 left", ha="center", va="top", fontsize=9,
-            color="0.3")
+    ax.text(
+        0.5,
+        0.5,
+        "counter-\nclockwise\nas displayed",
+        ha="center",
+        va="center",
+        fontsize=9,
+        color="0.4",
+    )
+    ax.text(
+        0.5,
+        1.6,
+        "side k runs from corner k to corner k + 1:\n0 bottom, 1 right, 2 top, 3 left",
+        ha="center",
+        va="top",
+        fontsize=9,
+        color="0.3",
+    )
     ax.set_xlim(-0.75, 1.75)
     ax.set_ylim(1.95, -0.45)
     ax.set_aspect("equal")
@@ -243,9 +314,17 @@ def fig_step5(path: Path) -> Path:
     fig, ax = _step_axes()
     msp.image_axes(ax, image.shape, margin=_MARGIN)
     msp.plot_dual_grid(ax, image.shape, linewidth=1.0, color="0.7")
-    msp.plot_contours(ax, contours, color=msp.INSIDE_COLOR, alpha=0.35,
-                      edgecolor=msp.INSIDE_COLOR, linewidth=2.5, vertices=True,
-                      vertex_color="#1f3f6e", vertex_size=30)
+    msp.plot_contours(
+        ax,
+        contours,
+        color=msp.INSIDE_COLOR,
+        alpha=0.35,
+        edgecolor=msp.INSIDE_COLOR,
+        linewidth=2.5,
+        vertices=True,
+        vertex_color="#1f3f6e",
+        vertex_size=30,
+    )
     msp.plot_mask(ax, threshold(image, iso), size=70)
     _legend_dots(ax, iso)
     return _save(fig, path)
@@ -260,22 +339,46 @@ def fig_step6(path: Path) -> Path:
     msp.image_axes(ax, image.shape, margin=_MARGIN)
     msp.plot_dual_grid(ax, image.shape, linewidth=1.0, color="0.82")
     msp.plot_vertex_edges(ax, contours, color="0.55", linewidth=3.0)
-    msp.plot_contours(ax, midpoints, fill=False, edgecolor=msp.INSIDE_COLOR,
-                      linewidth=1.0, linestyle="--")
-    msp.plot_contours(ax, contours, color=msp.INSIDE_COLOR, alpha=0.35,
-                      edgecolor=msp.INSIDE_COLOR, linewidth=2.5, vertices=True,
-                      vertex_color="#1f3f6e", vertex_size=30)
+    msp.plot_contours(
+        ax, midpoints, fill=False, edgecolor=msp.INSIDE_COLOR, linewidth=1.0, linestyle="--"
+    )
+    msp.plot_contours(
+        ax,
+        contours,
+        color=msp.INSIDE_COLOR,
+        alpha=0.35,
+        edgecolor=msp.INSIDE_COLOR,
+        linewidth=2.5,
+        vertices=True,
+        vertex_color="#1f3f6e",
+        vertex_size=30,
+    )
     msp.plot_mask(ax, threshold(image, iso), size=70)
     _faint_values(ax, image, offset=(0.24, -0.26))
     handles = [
         Line2D([], [], color="0.55", linewidth=3, label="grid edge of a vertex"),
-        Line2D([], [], color=msp.INSIDE_COLOR, linewidth=1, linestyle="--",
-               label="midpoints (step 5)"),
-        Line2D([], [], color=msp.INSIDE_COLOR, linewidth=2.5, marker="s",
-               markerfacecolor="#1f3f6e", markeredgecolor="#1f3f6e", label="interpolated"),
+        Line2D(
+            [], [], color=msp.INSIDE_COLOR, linewidth=1, linestyle="--", label="midpoints (step 5)"
+        ),
+        Line2D(
+            [],
+            [],
+            color=msp.INSIDE_COLOR,
+            linewidth=2.5,
+            marker="s",
+            markerfacecolor="#1f3f6e",
+            markeredgecolor="#1f3f6e",
+            label="interpolated",
+        ),
     ]
-    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=2,
-              frameon=False, columnspacing=1.2)
+    ax.legend(
+        handles=handles,
+        loc="upper center",
+        bbox_to_anchor=(0.5, 0.0),
+        ncol=2,
+        frameon=False,
+        columnspacing=1.2,
+    )
     return _save(fig, path)
 
 
@@ -286,11 +389,18 @@ def fig_step7(path: Path) -> Path:
     fig, ax = _step_axes()
     msp.image_axes(ax, image.shape, margin=_MARGIN)
     msp.plot_dual_grid(ax, image.shape, linewidth=1.0, color="0.85")
-    msp.plot_mask(ax, threshold(image, iso), size=45, edgecolor="0.6",
-                  inside_color="0.6")
-    msp.plot_contours(ax, contours, color=msp.INSIDE_COLOR, alpha=0.25,
-                      edgecolor="#1f3f6e", linewidth=1.6, arrows=True,
-                      number_edges=True, fontsize=8.5)
+    msp.plot_mask(ax, threshold(image, iso), size=45, edgecolor="0.6", inside_color="0.6")
+    msp.plot_contours(
+        ax,
+        contours,
+        color=msp.INSIDE_COLOR,
+        alpha=0.25,
+        edgecolor="#1f3f6e",
+        linewidth=1.6,
+        arrows=True,
+        number_edges=True,
+        fontsize=8.5,
+    )
     return _save(fig, path)
 
 
@@ -300,8 +410,7 @@ def fig_step8(path: Path) -> Path:
     contours = marching_squares(image, iso)
     fig, ax = _step_axes()
     msp.image_axes(ax, image.shape, margin=0.7)
-    msp.plot_contours(ax, contours, color=msp.INSIDE_COLOR, edgecolor="#1f3f6e",
-                      linewidth=1.5)
+    msp.plot_contours(ax, contours, color=msp.INSIDE_COLOR, edgecolor="#1f3f6e", linewidth=1.5)
     msp.draw_image_outline(ax, image.shape, linewidth=2.0)
     return _save(fig, path)
 
@@ -317,37 +426,56 @@ def fig_step_ind(path: Path) -> Path:
     table_ax = fig.add_subplot(grid[1])
     msp.image_axes(ax, image.shape, margin=_MARGIN)
     msp.plot_dual_grid(ax, image.shape, linewidth=1.0, color="0.8")
-    msp.plot_mask(ax, threshold(image, iso), size=60, inside_color="0.55",
-                  edgecolor="0.55")
-    msp.plot_pixel_indices(ax, image.shape, fontsize=8, offset=(-0.08, -0.1), ha="right",
-                           va="bottom")
-    msp.plot_vertex_edges(ax, contours, which=first, color=msp.HIGHLIGHT_COLOR,
-                          linewidth=2.0, zorder=3.5)
+    msp.plot_mask(ax, threshold(image, iso), size=60, inside_color="0.55", edgecolor="0.55")
+    msp.plot_pixel_indices(
+        ax, image.shape, fontsize=8, offset=(-0.08, -0.1), ha="right", va="bottom"
+    )
+    msp.plot_vertex_edges(
+        ax, contours, which=first, color=msp.HIGHLIGHT_COLOR, linewidth=2.0, zorder=3.5
+    )
     vertices = contours.vertices
-    ax.plot(vertices[first, 0], vertices[first, 1], color=msp.INSIDE_COLOR,
-            linewidth=2.5, zorder=4)
-    ax.scatter(vertices[first, 0], vertices[first, 1], marker="s", s=45,
-               color=msp.INSIDE_COLOR, edgecolors="#1f3f6e", zorder=4.5)
+    ax.plot(vertices[first, 0], vertices[first, 1], color=msp.INSIDE_COLOR, linewidth=2.5, zorder=4)
+    ax.scatter(
+        vertices[first, 0],
+        vertices[first, 1],
+        marker="s",
+        s=45,
+        color=msp.INSIDE_COLOR,
+        edgecolors="#1f3f6e",
+        zorder=4.5,
+    )
     for k, offset, ha in zip(first, ((-6, -16), (8, 6)), ("right", "left"), strict=True):
-        ax.annotate(f"vertex {k}", vertices[k], xytext=offset, textcoords="offset points",
-                    fontsize=9, color="#1f3f6e", zorder=6, ha=ha,
-                    bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.85))
+        ax.annotate(
+            f"vertex {k}",
+            vertices[k],
+            xytext=offset,
+            textcoords="offset points",
+            fontsize=9,
+            color="#1f3f6e",
+            zorder=6,
+            ha=ha,
+            bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.85),
+        )
     handles = [
         Line2D([], [], color=msp.HIGHLIGHT_COLOR, linewidth=3, label="pixel pair of a vertex"),
-        Line2D([], [], color=msp.INSIDE_COLOR, linewidth=2.5, marker="s",
-               label="first edge"),
+        Line2D([], [], color=msp.INSIDE_COLOR, linewidth=2.5, marker="s", label="first edge"),
     ]
-    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=2,
-              frameon=False)
-    msp.plot_vertex_table(table_ax, contours, highlight=first, positions=False,
-                          fontsize=8.5, title="pixel pair \u2192 vertex")
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=2, frameon=False)
+    msp.plot_vertex_table(
+        table_ax,
+        contours,
+        highlight=first,
+        positions=False,
+        fontsize=8.5,
+        title="pixel pair \u2192 vertex",
+    )
     return _save(fig, path)
 
 
 def _border_figure(path: Path, pad: bool) -> Path:
     """The border shapes contoured with or without padding."""
-    field = shapes.border_shapes((60, 90))
-    iso = shapes.BORDER_SHAPES_ISO
+    field = samples.border_shapes((60, 90))
+    iso = samples.BORDER_SHAPES_ISO
     contours = marching_squares(field, iso, pad=pad)
     fig = _figure(7.5, 5.2)
     ax = fig.add_subplot()
@@ -355,12 +483,22 @@ def _border_figure(path: Path, pad: bool) -> Path:
     msp.plot_field(ax, field, cmap="Greys", vmin=0.0, vmax=2.5, alpha=0.8)
     # Open chains (pad=False) enclose nothing: they are drawn as lines in
     # their own colours, with their dangling ends marked.
-    msp.plot_contours(ax, contours, colors="auto", alpha=0.85, edgecolor="black",
-                      linewidth=1.2 if pad else 2.5, mark_ends=True)
+    msp.plot_contours(
+        ax,
+        contours,
+        colors="auto",
+        alpha=0.85,
+        edgecolor="black",
+        linewidth=1.2 if pad else 2.5,
+        mark_ends=True,
+    )
     msp.draw_image_outline(ax, field.shape, linewidth=1.0)
     n_open = int((~np.asarray(contours.closed)).sum())
-    title = (f"pad=False: {n_open} open chains end on the border" if not pad
-             else f"pad=True: all {len(contours)} rings closed")
+    title = (
+        f"pad=False: {n_open} open chains end on the border"
+        if not pad
+        else f"pad=True: all {len(contours)} rings closed"
+    )
     ax.set_title(title)
     return _save(fig, path, dpi=100)
 
@@ -388,29 +526,47 @@ def fig_ambiguity(path: Path) -> Path:
     step_x, step_y = 2.1, 2.0
     for row, (case, pair) in enumerate(examples.items()):
         for col, values in enumerate(pair):
-            mean = float(np.mean(values))
-            joined = mean > iso
+            origin = np.array([col * step_x, row * step_y])
+            geometry = msp.glyph_geometry(case, values=values, iso=iso, origin=origin)
+            mean, joined = float(np.mean(values)), geometry["joined"]
             relation = ">" if joined else "\u2264"
             outcome = "joined" if joined else "separate"
-            origin = np.array([col * step_x, row * step_y])
             msp.plot_case_glyph(
-                ax, case, values=values, iso=iso, centre=True, origin=origin,
-                fontsize=10, dot_size=70, fmt="{:.1f}",
+                ax,
+                case,
+                values=values,
+                iso=iso,
+                centre=True,
+                origin=origin,
+                fontsize=10,
+                dot_size=70,
+                fmt="{:.1f}",
                 label=f"case {case}: mean {mean:.2f} {relation} {iso:g}\n\u2192 {outcome}",
             )
             # The diagonal that the centre pixel connects: the inside corners
             # when it is inside (joined), the outside corners otherwise.
-            inside_diagonal = ((1, 3) if case == 5 else (0, 2))
-            outside_diagonal = ((0, 2) if case == 5 else (1, 3))
-            corners = origin + np.array([[0.0, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]])
-            ends = corners[list(inside_diagonal if joined else outside_diagonal)]
-            ax.plot(ends[:, 0], ends[:, 1], color=msp.HIGHLIGHT_COLOR, linestyle=":",
-                    linewidth=1.5, zorder=1.8)
-    ax.text(-0.4, step_y + 1.45,
-            "The virtual centre pixel (diamond) gets the mean of the four corners. Inside "
-            "(black):\nthe inside corners are joined through the cell; outside (white): they "
-            "stay separate.",
-            ha="left", va="top", fontsize=9, color="0.3")
+            inside_diagonal = (1, 3) if case == 5 else (0, 2)
+            outside_diagonal = (0, 2) if case == 5 else (1, 3)
+            ends = geometry["corners"][list(inside_diagonal if joined else outside_diagonal)]
+            ax.plot(
+                ends[:, 0],
+                ends[:, 1],
+                color=msp.HIGHLIGHT_COLOR,
+                linestyle=":",
+                linewidth=1.5,
+                zorder=1.8,
+            )
+    ax.text(
+        -0.4,
+        step_y + 1.45,
+        "The virtual centre pixel (diamond) gets the mean of the four corners. Inside "
+        "(black):\nthe inside corners are joined through the cell; outside (white): they "
+        "stay separate.",
+        ha="left",
+        va="top",
+        fontsize=9,
+        color="0.3",
+    )
     ax.set_xlim(-0.45, step_x + 1.45)
     ax.set_ylim(step_y + 1.9, -0.9)
     ax.set_aspect("equal")
@@ -420,14 +576,14 @@ def fig_ambiguity(path: Path) -> Path:
 
 def fig_example(path: Path) -> Path:
     """The gallery drawing, every shape in its own colour."""
-    drawing = shapes.gallery_drawing((200, 300))
-    contours = marching_squares(drawing, shapes.GALLERY_ISO)
+    drawing = samples.gallery_drawing((200, 300))
+    contours = marching_squares(drawing, samples.GALLERY_ISO)
     fig = _figure(9.0, 6.2)
     ax = fig.add_subplot()
     msp.image_axes(ax, drawing.shape, margin=1.5)
     msp.plot_contours(ax, contours, colors="auto", edgecolor="0.15", linewidth=0.7)
     msp.draw_image_outline(ax, drawing.shape, linewidth=1.0, color="0.5")
-    ax.set_title(f"{len(msp.shape_groups(contours))} shapes, {len(contours)} rings")
+    ax.set_title(f"{len(shape_groups(contours))} shapes, {len(contours)} rings")
     return _save(fig, path, dpi=110)
 
 
@@ -436,8 +592,7 @@ def fig_metaballs(path: Path, frames: int = METABALLS_FRAMES) -> Path:
     from matplotlib import animation
 
     shape = (96, 128)
-    balls = Metaballs.random(8, width=shape[1] - 1.0, height=shape[0] - 1.0,
-                             seed=METABALLS_SEED)
+    balls = Metaballs.random(8, width=shape[1] - 1.0, height=shape[0] - 1.0, seed=METABALLS_SEED)
     fps = 30
     settings = dict(_RC)
     try:
@@ -447,8 +602,20 @@ def fig_metaballs(path: Path, frames: int = METABALLS_FRAMES) -> Path:
         writer = animation.FFMpegWriter(
             fps=fps,
             codec="libx264",
-            extra_args=["-pix_fmt", "yuv420p", "-preset", "medium", "-crf", "24",
-                        "-threads", "2", "-fflags", "+bitexact", "-map_metadata", "-1"],
+            extra_args=[
+                "-pix_fmt",
+                "yuv420p",
+                "-preset",
+                "medium",
+                "-crf",
+                "24",
+                "-threads",
+                "2",
+                "-fflags",
+                "+bitexact",
+                "-map_metadata",
+                "-1",
+            ],
         )
     except ImportError:
         path = path.with_suffix(".gif")
@@ -473,8 +640,14 @@ def fig_metaballs(path: Path, frames: int = METABALLS_FRAMES) -> Path:
                     artist.remove()
                 image.set_data(field)
                 contours = marching_squares(field, DEFAULT_ISO)
-                drawn = msp.plot_contours(ax, contours, color=msp.INSIDE_COLOR, alpha=0.85,
-                                          edgecolor="white", linewidth=1.5)
+                drawn = msp.plot_contours(
+                    ax,
+                    contours,
+                    color=msp.INSIDE_COLOR,
+                    alpha=0.85,
+                    edgecolor="white",
+                    linewidth=1.5,
+                )
                 previous = drawn["fills"] + drawn["lines"]
                 dots.set_offsets(positions)
                 writer.grab_frame()
@@ -526,8 +699,7 @@ def _resolve(names) -> list[str]:
             chosen.append(key)
     if unknown:
         raise KeyError(
-            f"unknown figure name(s): {', '.join(unknown)}; valid names: "
-            + ", ".join(FIGURES)
+            f"unknown figure name(s): {', '.join(unknown)}; valid names: " + ", ".join(FIGURES)
         )
     return chosen
 
@@ -583,13 +755,26 @@ def _parser(prog=None) -> argparse.ArgumentParser:
         prog=prog or "python -m marching_squares.figures",
         description="Regenerate the figures of the marching squares blog post.",
     )
-    parser.add_argument("--out", default="figures", metavar="DIR",
-                        help="output folder (default: figures/ in the current directory)")
-    parser.add_argument("--only", nargs="+", metavar="NAME",
-                        help="write only these figures (names with or without extension)")
+    parser.add_argument(
+        "--out",
+        default="figures",
+        metavar="DIR",
+        help="output folder (default: figures/ in the current directory)",
+    )
+    parser.add_argument(
+        "--only",
+        nargs="+",
+        metavar="NAME",
+        help="write only these figures (names with or without extension)",
+    )
     parser.add_argument("--list", action="store_true", help="list the figure names and exit")
-    parser.add_argument("--frames", type=int, default=METABALLS_FRAMES, metavar="N",
-                        help=f"frames of the metaballs animation (default {METABALLS_FRAMES})")
+    parser.add_argument(
+        "--frames",
+        type=int,
+        default=METABALLS_FRAMES,
+        metavar="N",
+        help=f"frames of the metaballs animation (default {METABALLS_FRAMES})",
+    )
     return parser
 
 

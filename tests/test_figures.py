@@ -26,7 +26,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from scipy import ndimage  # noqa: E402
 
-from marching_squares import figures, marching_squares, plotting, shapes  # noqa: E402
+from marching_squares import figures, marching_squares, samples, viz  # noqa: E402
+from marching_squares.hierarchy import shape_groups  # noqa: E402
 from marching_squares.case_table import SADDLE_CASES  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
@@ -170,7 +171,7 @@ def _area(polygon):
 def test_glyph_shading_area_matches_corner_count(case, joined):
     """Shaded area of a unit cell with crossings at side midpoints."""
     ax = Figure().add_subplot()
-    artists = plotting.plot_case_glyph(ax, case, joined=joined)
+    artists = viz.plot_case_glyph(ax, case, joined=joined)
     area = sum(_area(p.get_path().vertices) for p in artists["inside"])
     n_inside = 4 - bin(case).count("1")
     # Oracle: each inside corner owns a corner triangle of 1/8; two adjacent
@@ -192,7 +193,7 @@ def test_glyph_mean_rule_matches_the_library():
         image = np.array([[d, c], [a, b]])  # D upper left, A lower left
         rings = len(marching_squares(image, iso, saddle="mean"))
         ax = Figure().add_subplot()
-        artists = plotting.plot_case_glyph(ax, values=values, iso=iso)
+        artists = viz.plot_case_glyph(ax, values=values, iso=iso)
         joined = len(artists["inside"]) == 1
         assert rings == (1 if joined else 2)
 
@@ -203,7 +204,7 @@ def _raster(draw, shape, scale=8):
     fig = Figure(figsize=(width * scale / 100, height * scale / 100), dpi=100)
     FigureCanvasAgg(fig)
     ax = fig.add_axes((0, 0, 1, 1))
-    plotting.image_axes(ax, shape)
+    viz.image_axes(ax, shape)
     draw(ax)
     fig.canvas.draw()
     rgba = np.asarray(fig.canvas.buffer_rgba())[..., :3].astype(int)
@@ -227,7 +228,7 @@ def test_filled_contours_leave_holes_empty(colors):
     image = _nested_rings()
     contours = marching_squares(image, 0.5)
     centres = _raster(
-        lambda ax: plotting.plot_contours(ax, contours, colors=colors, edgecolor=None),
+        lambda ax: viz.plot_contours(ax, contours, colors=colors, edgecolor=None),
         image.shape,
     )
     painted = np.any(centres < 250, axis=-1)
@@ -236,9 +237,9 @@ def test_filled_contours_leave_holes_empty(colors):
 
 def test_shape_groups_match_connected_components():
     """Shapes = 4-connected ink components, holes = enclosed paper components."""
-    drawing = shapes.gallery_drawing()
-    contours = marching_squares(drawing, shapes.GALLERY_ISO, saddle="separate")
-    groups = plotting.shape_groups(contours)
+    drawing = samples.gallery_drawing()
+    contours = marching_squares(drawing, samples.GALLERY_ISO, saddle="separate")
+    groups = shape_groups(contours)
     areas = contours.signed_areas()
     ink = drawing > 0.5
     _, n_shapes = ndimage.label(ink)  # 4-connectivity: saddles separate
@@ -257,10 +258,10 @@ def test_shape_groups_match_connected_components():
 
 
 def test_vertex_edges_pass_through_their_vertices():
-    image = shapes.worked_example()
-    contours = marching_squares(image, shapes.WORKED_EXAMPLE_ISO)
+    image = samples.worked_example()
+    contours = marching_squares(image, samples.WORKED_EXAMPLE_ISO)
     ax = Figure().add_subplot()
-    lines = plotting.plot_vertex_edges(ax, contours)
+    lines = viz.plot_vertex_edges(ax, contours)
     segments = np.array(lines.get_segments())
     assert segments.shape == (len(contours.vertices), 2, 2)
     p0, p1 = segments[:, 0], segments[:, 1]
@@ -272,10 +273,10 @@ def test_vertex_edges_pass_through_their_vertices():
 
 
 def test_mask_cases_and_indices_text():
-    image = shapes.worked_example()
-    inside = image > shapes.WORKED_EXAMPLE_ISO
+    image = samples.worked_example()
+    inside = image > samples.WORKED_EXAMPLE_ISO
     ax = Figure().add_subplot()
-    dots_in, dots_out = plotting.plot_mask(ax, inside)
+    dots_in, dots_out = viz.plot_mask(ax, inside)
     assert len(dots_in.get_offsets()) == inside.sum()
     assert len(dots_out.get_offsets()) == (~inside).sum()
     # Dots sit at (x, y) = (column, row).
@@ -283,41 +284,41 @@ def test_mask_cases_and_indices_text():
         (c, r) for r, c in zip(*np.nonzero(inside), strict=True)
     }
     cases = np.arange(16, dtype=np.uint8).reshape(4, 4)
-    texts = plotting.plot_cell_cases(ax, cases)
+    texts = viz.plot_cell_cases(ax, cases)
     assert [(t.get_position(), t.get_text()) for t in texts[:2]] == [
         ((0.5, 0.5), "0"), ((1.5, 0.5), "1")
     ]
-    labels = plotting.plot_pixel_indices(ax, (2, 3))
+    labels = viz.plot_pixel_indices(ax, (2, 3))
     assert [t.get_text() for t in labels] == ["0", "1", "2", "3", "4", "5"]
     assert labels[4].get_position() == (1, 1)
 
 
 def test_open_chains_are_lines_with_marked_ends():
-    field = shapes.border_shapes()
-    contours = marching_squares(field, shapes.BORDER_SHAPES_ISO, pad=False)
+    field = samples.border_shapes()
+    contours = marching_squares(field, samples.BORDER_SHAPES_ISO, pad=False)
     n_open = int((~contours.closed).sum())
     assert n_open >= 6
     ax = Figure().add_subplot()
-    artists = plotting.plot_contours(ax, contours, colors="auto")
+    artists = viz.plot_contours(ax, contours, colors="auto")
     assert len(artists["ends"].get_offsets()) == 2 * n_open
     assert len(artists["fills"]) == int(contours.closed.sum())
 
 
 def test_arrows_and_edge_numbers():
-    image = shapes.worked_example()
-    contours = marching_squares(image, shapes.WORKED_EXAMPLE_ISO)
+    image = samples.worked_example()
+    contours = marching_squares(image, samples.WORKED_EXAMPLE_ISO)
     ax = Figure().add_subplot()
-    artists = plotting.plot_contours(ax, contours, arrows=True, number_edges=True)
+    artists = viz.plot_contours(ax, contours, arrows=True, number_edges=True)
     n = len(contours.vertices)
     assert len(artists["arrows"]) == n
     assert sorted(int(t.get_text()) for t in artists["numbers"]) == list(range(n))
 
 
 def test_vertex_table_lists_pixel_pairs():
-    image = shapes.worked_example()
-    contours = marching_squares(image, shapes.WORKED_EXAMPLE_ISO)
+    image = samples.worked_example()
+    contours = marching_squares(image, samples.WORKED_EXAMPLE_ISO)
     ax = Figure().add_subplot()
-    table = plotting.plot_vertex_table(ax, contours, which=[0, 1])
+    table = viz.plot_vertex_table(ax, contours, which=[0, 1])
     cells = table.get_celld()
     p0, p1 = contours.vertex_pixels[1]
     assert cells[2, 1].get_text().get_text() == f"{p0}, {p1}"
@@ -325,14 +326,14 @@ def test_vertex_table_lists_pixel_pairs():
 
 def test_image_axes_frame():
     ax = Figure().add_subplot()
-    plotting.image_axes(ax, (6, 7))
+    viz.image_axes(ax, (6, 7))
     assert ax.get_xlim() == (-0.5, 6.5)
     assert ax.get_ylim() == (5.5, -0.5)  # y points down
 
 
-def test_plotting_does_not_choose_a_backend():
+def test_viz_does_not_choose_a_backend():
     code = (
-        "import sys, marching_squares.plotting, marching_squares.figures;"
+        "import sys, marching_squares.viz, marching_squares.figures;"
         "print('matplotlib.pyplot' in sys.modules)"
     )
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
@@ -346,9 +347,9 @@ def test_plotting_does_not_choose_a_backend():
 @pytest.mark.parametrize(
     "make, shape",
     [
-        (shapes.bunny, (40, 56)),
-        (shapes.border_shapes, (30, 45)),
-        (shapes.gallery_drawing, (80, 120)),
+        (samples.bunny, (40, 56)),
+        (samples.border_shapes, (30, 45)),
+        (samples.gallery_drawing, (80, 120)),
     ],
 )
 def test_images_are_deterministic_float64(make, shape):
@@ -358,15 +359,15 @@ def test_images_are_deterministic_float64(make, shape):
 
 
 def test_bunny_is_one_shape_inside_the_image():
-    field = shapes.bunny((64, 64))
-    inside = field > shapes.BUNNY_ISO
+    field = samples.bunny((64, 64))
+    inside = field > samples.BUNNY_ISO
     assert not inside[[0, -1]].any() and not inside[:, [0, -1]].any()
     assert ndimage.label(inside)[1] == 1
     assert 0.15 < inside.mean() < 0.5
 
 
 def test_border_shapes_touch_the_border():
-    inside = shapes.border_shapes() > shapes.BORDER_SHAPES_ISO
+    inside = samples.border_shapes() > samples.BORDER_SHAPES_ISO
     assert inside[0, 0]  # a shape covers the top-left corner
     labels, count = ndimage.label(inside)
     touching = [
@@ -379,18 +380,18 @@ def test_border_shapes_touch_the_border():
 
 
 def test_worked_example_is_one_blob_without_saddles():
-    image = shapes.worked_example()
+    image = samples.worked_example()
     assert image.shape == (6, 7) and image.min() >= 1 and image.max() <= 3
-    inside = image > shapes.WORKED_EXAMPLE_ISO
+    inside = image > samples.WORKED_EXAMPLE_ISO
     assert ndimage.label(inside)[1] == 1
     assert not np.isin(marching_squares(image, 1.5).cases, SADDLE_CASES).any()
     assert len(np.unique(marching_squares(image, 1.5).cases)) >= 8
 
 
 def test_gallery_has_nested_holes():
-    drawing = shapes.gallery_drawing()
-    contours = marching_squares(drawing, shapes.GALLERY_ISO)
-    groups = plotting.shape_groups(contours)
+    drawing = samples.gallery_drawing()
+    contours = marching_squares(drawing, samples.GALLERY_ISO)
+    groups = shape_groups(contours)
     # A shape inside a hole inside a shape: some outer ring lies inside a hole.
     holes = [k for g in groups for k in g[1:]]
     outers = [g[0] for g in groups]
@@ -405,12 +406,12 @@ def test_gallery_has_nested_holes():
 @pytest.mark.parametrize("bad", [(1, 5), (5,), "ab", (2.5, 9)])
 def test_bad_shapes_are_rejected(bad):
     with pytest.raises((TypeError, ValueError)):
-        shapes.bunny(bad)
+        samples.bunny(bad)
 
 
 def test_glyph_rejects_values_of_another_case():
     ax = Figure().add_subplot()
     with pytest.raises(ValueError, match="give case 5"):
-        plotting.plot_case_glyph(ax, 10, values=(1.0, 2.0, 1.0, 2.0), iso=1.5)
+        viz.plot_case_glyph(ax, 10, values=(1.0, 2.0, 1.0, 2.0), iso=1.5)
     with pytest.raises(ValueError, match="0 to 15"):
-        plotting.plot_case_glyph(ax, 16)
+        viz.plot_case_glyph(ax, 16)

@@ -1,0 +1,59 @@
+"""Helpers of the tutorial notebooks that compute, measure or replay.
+
+They take library results and return plain data, need neither matplotlib nor
+ipywidgets, and are tested like the library.  The notebooks' experiments
+(:mod:`marching_squares.widgets`) and drawings (:mod:`marching_squares.viz`)
+call them.
+
+================================  ================================================
+module                            holds
+================================  ================================================
+:mod:`.measures`                  ring counts, blobs, border points, oracle area
+:mod:`.nesting`                   counts and tree layout of the ring hierarchy
+:mod:`.gluing_traces`             the gluing replayed edge by edge
+:mod:`.timing`                    wall times of calls, tools and pipeline steps
+================================  ================================================
+"""
+
+from .gluing_traces import METHODS, GlueStep, scan_trace, successor_trace, trace_rings
+from .measures import (
+    border_points,
+    contourpy_filled_area,
+    count_blobs,
+    plural,
+    radial_errors,
+    ring_summary,
+)
+from .nesting import NestingSummary, nesting_summary, shape_levels, tree_layout
+from .timing import (
+    STEP_NAMES,
+    StepTimes,
+    benchmark_table,
+    median_time,
+    step_times,
+    time_tools,
+)
+
+__all__ = [
+    "METHODS",
+    "GlueStep",
+    "scan_trace",
+    "successor_trace",
+    "trace_rings",
+    "border_points",
+    "contourpy_filled_area",
+    "count_blobs",
+    "plural",
+    "radial_errors",
+    "ring_summary",
+    "NestingSummary",
+    "nesting_summary",
+    "shape_levels",
+    "tree_layout",
+    "STEP_NAMES",
+    "StepTimes",
+    "benchmark_table",
+    "median_time",
+    "step_times",
+    "time_tools",
+]

@@ -1,0 +1,199 @@
+"""Gluing replayed step by step, for notebook 06.
+
+The traces loop over the edges in Python on purpose: they replay a method
+for the reader and record what it does at every step.  The library's own
+gluing has no such loop.
+
+=============================  ===================================================
+function                       does
+=============================  ===================================================
+:func:`scan_trace`             the steps of the (corrected) blog method
+:func:`successor_trace`        the steps of the successor-array walk
+:func:`trace_rings`            the rings, as lists of edges, after some steps
+=============================  ===================================================
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..reference.gluing import successors_from_edges
+
+__all__ = ["GlueStep", "METHODS", "scan_trace", "successor_trace", "trace_rings"]
+
+#: The two gluing methods the stepper can replay.
+METHODS = ("scan", "successor")
+
+
+@dataclass(frozen=True)
+class GlueStep:
+    """One step of a gluing trace.
+
+    Attributes
+    ----------
+    edge : int
+        The edge placed in this step (an index into the edge list).
+    ring : int
+        The ring (or open chain) it belongs to, numbered in order of start.
+    where : {"start", "append", "prepend"}
+        Whether the edge starts a new ring, or goes after the chain's head
+        or before its tail.
+    examined : int
+        How many edges the method has looked at so far, this step included.
+    """
+
+    edge: int
+    ring: int
+    where: str
+    examined: int
+
+
+def _as_edges(tails, heads):
+    tails = np.asarray(tails, dtype=np.int64).ravel()
+    heads = np.asarray(heads, dtype=np.int64).ravel()
+    if tails.shape != heads.shape:
+        raise ValueError(
+            f"tails and heads must have the same length, got {tails.size} and {heads.size}"
+        )
+    return tails, heads
+
+
+def scan_trace(tails, heads) -> list[GlueStep]:
+    """Replay the blog post's gluing, with its orientation bug fixed.
+
+    A chain starts with the last remaining edge, as in the blog.  Then the
+    remaining edges are scanned from the front for one whose tail is the chain's head
+    (it is appended) or whose head is the chain's tail (it is prepended);
+    the scan restarts after every edge found.  The chain is finished when it
+    closes (its head is its tail) or when no edge fits (an open chain).
+
+    The blog's version also accepts an edge whose head meets the chain's
+    head, or whose tail meets its tail, and stores it unreversed.  With a
+    consistent case table such an edge never exists (every vertex has one
+    edge in and one out); accepting it only hides a wrong table entry behind
+    a ring whose edges do not follow each other.  Here it is not accepted.
+
+    Parameters
+    ----------
+    tails, heads : array_like of int, shape (E,)
+        Vertex ids (any integers) of each edge's start and end.
+
+    Returns
+    -------
+    list of GlueStep
+        One step per edge, in the order the edges are placed.
+
+    Examples
+    --------
+    >>> [(s.edge, s.where, s.examined) for s in scan_trace([0, 2, 1], [1, 0, 2])]
+    [(2, 'start', 0), (0, 'prepend', 1), (1, 'append', 2)]
+    """
+    tails, heads = _as_edges(tails, heads)
+    tail_of, head_of = tails.tolist(), heads.tolist()
+    remaining = list(range(len(tail_of)))
+    steps, examined, ring = [], 0, -1
+    while remaining:
+        first = remaining.pop()
+        ring += 1
+        tail, head = tail_of[first], head_of[first]
+        steps.append(GlueStep(first, ring, "start", examined))
+        while head != tail and remaining:
+            found = None
+            for i, edge in enumerate(remaining):
+                examined += 1
+                if tail_of[edge] == head:
+                    found, where, head = i, "append", head_of[edge]
+                    break
+                if head_of[edge] == tail:
+                    found, where, tail = i, "prepend", tail_of[edge]
+                    break
+            if found is None:  # an open chain: nothing fits at either end
+                break
+            steps.append(GlueStep(remaining.pop(found), ring, where, examined))
+    return steps
+
+
+def successor_trace(tails, heads) -> list[GlueStep]:
+    """Replay the gluing by the successor array: one look-up per edge.
+
+    The vertex ids are relabelled ``0..N-1`` with :func:`numpy.unique`, the
+    successor array is built with
+    :func:`marching_squares.gluing.successors_from_edges`, and each ring is
+    walked from its first edge by following it.  Open chains are walked
+    from their first edge (the one whose tail no edge arrives at).
+
+    Parameters
+    ----------
+    tails, heads : array_like of int, shape (E,)
+
+    Returns
+    -------
+    list of GlueStep
+
+    Raises
+    ------
+    ValueError
+        If a vertex has two outgoing or two incoming edges.
+
+    Examples
+    --------
+    >>> [(s.edge, s.where, s.examined) for s in successor_trace([0, 2, 1], [1, 0, 2])]
+    [(0, 'start', 1), (2, 'append', 2), (1, 'append', 3)]
+    """
+    tails, heads = _as_edges(tails, heads)
+    if tails.size == 0:
+        return []
+    ids, dense = np.unique(np.concatenate([tails, heads]), return_inverse=True)
+    tail_d, head_d = dense[: tails.size], dense[tails.size :]
+    successor = successors_from_edges(tail_d, head_d, ids.size)
+    edge_from_vertex = np.full(ids.size, -1, dtype=np.int64)
+    edge_from_vertex[tail_d] = np.arange(tails.size)
+    next_edge = np.where(successor[tail_d] >= 0, edge_from_vertex[head_d], -1).tolist()
+    has_incoming = np.zeros(ids.size, dtype=bool)
+    has_incoming[head_d] = True
+    chain_starts = np.flatnonzero(~has_incoming[tail_d]).tolist()
+    visited = [False] * tails.size
+    steps, examined, ring = [], 0, -1
+    for start in chain_starts + list(range(tails.size)):
+        if visited[start]:
+            continue
+        ring += 1
+        edge, where = start, "start"
+        while edge >= 0 and not visited[edge]:
+            visited[edge] = True
+            examined += 1
+            steps.append(GlueStep(edge, ring, where, examined))
+            edge, where = next_edge[edge], "append"
+    return steps
+
+
+def trace_rings(steps, count=None) -> list[list[int]]:
+    """The rings (lists of edge indices, in order) after the first `count` steps.
+
+    Parameters
+    ----------
+    steps : list of GlueStep
+    count : int, optional
+        Number of steps to replay; default all.
+
+    Returns
+    -------
+    list of list of int
+
+    Examples
+    --------
+    >>> trace_rings(scan_trace([0, 2, 1], [1, 0, 2]))
+    [[0, 2, 1]]
+    """
+    rings: list[deque] = []
+    for step in steps[:count]:
+        if step.where == "start":
+            rings.append(deque([step.edge]))
+        elif step.where == "append":
+            rings[step.ring].append(step.edge)
+        else:
+            rings[step.ring].appendleft(step.edge)
+    return [list(ring) for ring in rings]

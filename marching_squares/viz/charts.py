@@ -1,0 +1,337 @@
+"""Charts: timings, convergence and power laws, one grid edge's profile.
+
+These draw on ordinary (not image) axes, usually log-log.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._style import HIGHLIGHT_COLOR, INSIDE_COLOR
+
+__all__ = [
+    "plot_edge_profile",
+    "plot_power_laws",
+    "plot_scaling",
+    "plot_step_times",
+    "plot_convergence",
+]
+
+
+def plot_edge_profile(ax, v0, v1, iso, *, labels=("p0", "p1")):
+    """Draw the linear interpolant along one grid edge and its crossing of iso.
+
+    The grid edge runs from t = 0 (value `v0`) to t = 1 (value `v1`); the
+    straight line through both values crosses the iso line at
+    ``t = (iso - v0) / (v1 - v0)``, which is marked.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    v0, v1 : float
+        Values at the two ends; they must straddle `iso`.
+    iso : float
+    labels : (str, str), optional
+        Names of the two ends, written under the axis.
+
+    Returns
+    -------
+    float
+        The fraction t.
+
+    Raises
+    ------
+    ValueError
+        If `v0` and `v1` do not straddle `iso`.
+
+    Examples
+    --------
+    >>> import matplotlib.figure
+    >>> ax = matplotlib.figure.Figure().add_subplot()
+    >>> plot_edge_profile(ax, 1.0, 3.0, 1.5)
+    0.25
+    """
+    v0, v1, iso = float(v0), float(v1), float(iso)
+    if (v0 > iso) == (v1 > iso):
+        raise ValueError(f"the values {v0} and {v1} do not straddle iso = {iso}")
+    t = (iso - v0) / (v1 - v0)
+    ax.plot([0.0, 1.0], [v0, v1], color="0.3", marker="o", markersize=7, zorder=3)
+    ax.axhline(iso, color=HIGHLIGHT_COLOR, linestyle="--", linewidth=1.2)
+    ax.plot([t, t], [min(v0, v1, iso), iso], color=INSIDE_COLOR, linewidth=1.2)
+    ax.plot([t], [iso], marker="s", color=INSIDE_COLOR, markersize=8, zorder=4)
+    ax.annotate(
+        f"t = {t:.3f}", (t, iso), xytext=(8, 8), textcoords="offset points", color=INSIDE_COLOR
+    )
+    ax.text(
+        1.02, iso, "iso", color=HIGHLIGHT_COLOR, va="center", transform=ax.get_yaxis_transform()
+    )
+    ax.set_xticks([0.0, t, 1.0], [labels[0], "", labels[1]])
+    ax.set_xlim(-0.1, 1.1)
+    ax.set_ylabel("value")
+    return t
+
+
+def plot_power_laws(
+    ax, sizes, series, *, slopes=(), anchors=None, xlabel="size", ylabel="value", markers="osD^v"
+):
+    """Plot quantities against a size on log-log axes, with reference slopes.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    sizes : array_like of float
+        The x values (positive).
+    series : dict of str -> array_like of float
+        The y values (positive) of each labelled quantity.
+    slopes : sequence of float, optional
+        Reference power laws ``size ** slope``, drawn as grey lines through
+        the first point of a series.
+    anchors : sequence of str, optional
+        For each slope, the label of the series it starts from; default the
+        first series.
+    xlabel, ylabel : str, optional
+    markers : str, optional
+        Marker of each series in turn.
+
+    Returns
+    -------
+    list of matplotlib.lines.Line2D
+        The lines of the series.
+
+    Examples
+    --------
+    >>> import matplotlib.figure
+    >>> ax = matplotlib.figure.Figure().add_subplot()
+    >>> len(plot_power_laws(ax, [1, 2, 4], {"a": [1, 4, 16]}, slopes=(2,)))
+    1
+    """
+    sizes = np.asarray(sizes, dtype=np.float64)
+    lines = []
+    for k, (label, values) in enumerate(series.items()):
+        (line,) = ax.loglog(
+            sizes,
+            np.asarray(values, dtype=np.float64),
+            marker=markers[k % len(markers)],
+            label=label,
+        )
+        lines.append(line)
+    if slopes and series:
+        if anchors is None:
+            anchors = [next(iter(series))] * len(slopes)
+        if len(anchors) != len(slopes):
+            raise ValueError(f"give one anchor per slope, got {len(anchors)} for {len(slopes)}")
+        for k, (slope, anchor) in enumerate(zip(slopes, anchors, strict=True)):
+            y0 = float(np.asarray(series[anchor], dtype=np.float64)[0])
+            ax.loglog(
+                sizes,
+                y0 * (sizes / sizes[0]) ** slope,
+                color="0.55",
+                linestyle=(":", "--", "-.")[k % 3],
+                linewidth=1.0,
+                label=f"slope {slope:g}",
+            )
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.legend(frameon=False)
+    return lines
+
+
+_TOOL_STYLES = (
+    {"marker": "o"},
+    {"marker": "s"},
+    {"marker": "^"},
+    {"marker": "D"},
+    {"marker": "v"},
+    {"marker": "P"},
+)
+
+
+def plot_scaling(ax, timings, *, fit_last=3):
+    """Plot median time against image side on log-log axes, one line per tool.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    timings : dict of str -> (sizes, seconds)
+        As returned by :func:`marching_squares.tutorial.time_tools`.
+    fit_last : int, optional
+        The legend gives each tool's exponent k of ``time ~ n**k``, fitted
+        on its last `fit_last` sizes (where the fixed cost of a call matters
+        least); 0 leaves it out.
+
+    Returns
+    -------
+    list of matplotlib.lines.Line2D
+
+    Examples
+    --------
+    >>> import matplotlib.figure
+    >>> ax = matplotlib.figure.Figure().add_subplot()
+    >>> import numpy as np
+    >>> lines = plot_scaling(ax, {"a": (np.array([8, 16]), np.array([1e-3, 4e-3]))})
+    >>> lines[0].get_label()
+    'a (n^2.0)'
+    """
+    lines = []
+    for index, (name, (sizes, seconds)) in enumerate(timings.items()):
+        sizes = np.asarray(sizes, dtype=float)
+        seconds = np.asarray(seconds, dtype=float)
+        label = name
+        count = min(int(fit_last), sizes.size)
+        if count >= 2:
+            exponent = np.polyfit(np.log(sizes[-count:]), np.log(seconds[-count:]), 1)[0]
+            label = f"{name} (n^{exponent:.1f})"
+        (line,) = ax.loglog(
+            sizes,
+            seconds,
+            label=label,
+            linewidth=1.5,
+            markersize=4,
+            **_TOOL_STYLES[index % len(_TOOL_STYLES)],
+        )
+        lines.append(line)
+    ax.set_xlabel("image side n (n x n pixels)")
+    ax.set_ylabel("median seconds")
+    ax.grid(True, which="both", color="0.9", linewidth=0.6)
+    ax.legend(fontsize=8, frameon=False)
+    return lines
+
+
+def plot_step_times(ax, timed, *, labels=None):
+    """Draw step times as horizontal bars, in milliseconds, first step on top.
+
+    The legend gives, for every measurement, the sum of its steps and the
+    median time of a full call.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    timed : StepTimes or dict of str -> StepTimes
+        One measurement, or several (e.g. one per image) drawn as groups of
+        bars side by side.
+    labels : sequence of str, optional
+        Legend label when `timed` is a single measurement.
+
+    Returns
+    -------
+    list of matplotlib.container.BarContainer
+
+    Examples
+    --------
+    >>> import matplotlib.figure
+    >>> ax = matplotlib.figure.Figure().add_subplot()
+    >>> import numpy as np
+    >>> image = np.zeros((6, 6)); image[2:4, 2:4] = 1.0
+    >>> from marching_squares.tutorial import step_times
+    >>> bars = plot_step_times(ax, step_times(image, 0.5, repeats=1))
+    >>> len(bars), len(bars[0])
+    (1, 12)
+    """
+    groups = timed if isinstance(timed, dict) else {(labels or [""])[0]: timed}
+    count = len(groups)
+    height = 0.8 / count
+    containers = []
+    names = next(iter(groups.values())).names
+    positions = np.arange(len(names), dtype=float)
+    for index, (label, measured) in enumerate(groups.items()):
+        offset = (index - (count - 1) / 2) * height
+        summary = (
+            f"steps {1000 * measured.seconds.sum():.1f} ms, "
+            f"full call {1000 * measured.total:.1f} ms"
+        )
+        bars = ax.barh(
+            positions + offset,
+            1000 * measured.seconds,
+            height=height,
+            label=f"{label}: {summary}" if label else summary,
+        )
+        containers.append(bars)
+    ax.set_yticks(positions, names)
+    ax.set_ylim(len(names) - 0.5, -0.5)  # first step on top (also with shared axes)
+    ax.set_xlabel("median milliseconds")
+    ax.grid(True, axis="x", color="0.9", linewidth=0.6)
+    ax.legend(fontsize=8, frameon=False, loc="best")
+    return containers
+
+
+def plot_convergence(ax, sizes, series, *, orders=(1, 2)):
+    """Plot absolute errors against resolution on log-log axes.
+
+    Negative values (a signed area error) are drawn with hollow markers at
+    their absolute value, so sign changes stay visible.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    sizes : array_like, shape (K,)
+        Resolutions n.
+    series : dict of str -> array_like, shape (K,)
+        Label -> errors.
+    orders : sequence of int, or dict of int -> str, optional
+        Dashed reference lines ``n**-p`` for these orders p.  Each starts at
+        half the first error of a series (so that it runs parallel to the
+        data, just below it): of the series named in the dict, or of the
+        first series.
+
+    Returns
+    -------
+    list of matplotlib.lines.Line2D
+        The data lines, in the order of `series`.
+
+    Raises
+    ------
+    KeyError
+        If `orders` names a series that is not in `series`.
+
+    Examples
+    --------
+    >>> import matplotlib.figure
+    >>> ax = matplotlib.figure.Figure().add_subplot()
+    >>> lines = plot_convergence(ax, [8, 16], {"e": [0.1, -0.025]}, orders={2: "e"})
+    >>> [line.get_label() for line in lines], ax.texts[0].get_text()
+    (['e'], 'order 2')
+    """
+    sizes = np.asarray(sizes, dtype=float)
+    lines = []
+    for index, (label, errors) in enumerate(series.items()):
+        errors = np.asarray(errors, dtype=float)
+        style = _TOOL_STYLES[index % len(_TOOL_STYLES)]
+        (line,) = ax.loglog(
+            sizes, np.abs(errors), label=label, linewidth=1.3, markersize=4, zorder=3, **style
+        )
+        negative = errors < 0
+        if negative.any():
+            ax.loglog(
+                sizes[negative],
+                -errors[negative],
+                linestyle="",
+                markersize=6,
+                markerfacecolor="white",
+                markeredgecolor=line.get_color(),
+                marker=style["marker"],
+                zorder=3.5,
+            )
+        lines.append(line)
+    if not isinstance(orders, dict):
+        first = next(iter(series), None)
+        orders = {order: first for order in orders} if first is not None else {}
+    for order, anchor in orders.items():
+        if anchor not in series:
+            raise KeyError(f"orders names the series {anchor!r}, not one of {list(series)}")
+        start = 0.5 * abs(float(np.asarray(series[anchor], dtype=float)[0]))
+        reference = start * (sizes / sizes[0]) ** -float(order)
+        ax.loglog(sizes, reference, color="0.55", linestyle="--", linewidth=0.9, zorder=2)
+        ax.annotate(
+            f"order {order}",
+            (sizes[-1], reference[-1]),
+            fontsize=8,
+            color="0.35",
+            xytext=(0, -3),
+            textcoords="offset points",
+            ha="right",
+            va="top",
+        )
+    ax.set_xlabel("pixels per side n")
+    ax.grid(True, which="both", color="0.9", linewidth=0.6)
+    ax.legend(fontsize=8, frameon=False)
+    return lines
