@@ -1,18 +1,25 @@
-"""Procedural test images: the bunny, the worked example and friends.
+"""Sample fields and images: every test picture the tutorial, figures and benchmarks use.
 
 Every function here builds its image from a formula, with no file to read
-and no randomness, so the figures of the tutorial can be regenerated
-exactly.  All images are ``float64`` arrays indexed ``[row, column]``, with
-row 0 at the top as displayed.
+and no unseeded randomness, so the figures of the tutorial and the benchmark
+runs can be regenerated exactly.  All images are ``float64`` arrays indexed
+``[row, column]``, with row 0 at the top as displayed.
 
-==========================  =======  ==============================================
-function                    iso      what it shows
-==========================  =======  ==============================================
-:func:`bunny`               0.5      a smooth field shaped like a sitting bunny
-:func:`worked_example`      1.5      the 6 x 7 grid of the step-by-step figures
-:func:`border_shapes`       0.5      shapes cut by the image border
-:func:`gallery_drawing`     0.5      a black-and-white drawing with nested holes
-==========================  =======  ==============================================
+==============================  =======  ==========================================
+function                        iso      what it shows
+==============================  =======  ==========================================
+:func:`bunny`                   0.5      a smooth field shaped like a sitting bunny
+:func:`worked_example`          1.5      the 6 x 7 grid of the step-by-step figures
+:func:`border_shapes`           0.5      shapes cut by the image border
+:func:`gallery_drawing`         0.5      a black-and-white drawing with nested holes
+:func:`bump_field`              any      a Gaussian bump, level sets circles of
+                                         radius :func:`bump_radius` (notebook 05)
+:func:`benchmark_metaballs`     1.0      the benchmarks' eight seeded blobs
+:func:`smoothed_noise`          0.0      the benchmarks' smoothed white noise
+==============================  =======  ==========================================
+
+:func:`benchmark_field` returns a benchmark field by name with its iso
+(:data:`BENCHMARK_FIELDS`, :data:`BENCHMARK_ISO`).
 
 The smooth fields (:func:`bunny`, :func:`border_shapes`) are made of
 ellipses.  Ellipse ``i`` contributes ``f_i = 2 ** -q_i`` where ``q_i`` is the
@@ -25,9 +32,10 @@ the joints where ellipses meet.
 
 from __future__ import annotations
 
-import operator
-
 import numpy as np
+from scipy import ndimage
+
+from ._validation import check_shape
 
 __all__ = [
     "BUNNY_ISO",
@@ -38,6 +46,15 @@ __all__ = [
     "worked_example",
     "border_shapes",
     "gallery_drawing",
+    "BUMP_CENTRE",
+    "BUMP_WIDTH",
+    "bump_field",
+    "bump_radius",
+    "BENCHMARK_ISO",
+    "BENCHMARK_FIELDS",
+    "benchmark_metaballs",
+    "smoothed_noise",
+    "benchmark_field",
 ]
 
 #: Iso value that outlines :func:`bunny`.
@@ -51,18 +68,6 @@ GALLERY_ISO = 0.5
 
 # Smooth-union exponent: larger is closer to a hard maximum.
 _UNION_POWER = 4.0
-
-
-def _check_shape(shape, minimum: int = 2) -> tuple[int, int]:
-    """Return ``shape`` as ``(H, W)`` after checking both are ints >= minimum."""
-    try:
-        height, width = shape
-        height, width = operator.index(height), operator.index(width)
-    except (TypeError, ValueError):
-        raise TypeError(f"shape must be a pair of integers (H, W), got {shape!r}") from None
-    if height < minimum or width < minimum:
-        raise ValueError(f"shape must be at least ({minimum}, {minimum}), got {shape!r}")
-    return height, width
 
 
 def _pixel_grid(shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray, float]:
@@ -137,7 +142,7 @@ def bunny(shape=(64, 64)) -> np.ndarray:
     >>> bool(field[16, 20] > BUNNY_ISO), bool(field[0, 0] < BUNNY_ISO)
     (True, True)
     """
-    height, width = _check_shape(shape, minimum=8)
+    height, width = check_shape(shape, minimum=8)
     # Parts in a unit square, scaled by the shorter side and centred.
     parts = [
         # cx,   cy,   a,    b,    angle
@@ -232,7 +237,7 @@ def border_shapes(shape=(60, 90)) -> np.ndarray:
     >>> bool(inside[0, 0]), bool(inside[:, 0].any()), bool(inside[-1].any())
     (True, True, True)
     """
-    height, width = _check_shape(shape, minimum=8)
+    height, width = check_shape(shape, minimum=8)
     ellipses = [
         # cx,   cy,   a,    b,    angle
         (0.00, 0.00, 0.36, 0.30, 0.0),  # covers the top-left corner
@@ -284,7 +289,7 @@ def gallery_drawing(shape=(200, 300)) -> np.ndarray:
     >>> drawing.shape, sorted(set(drawing.ravel().tolist()))
     ((200, 300), [0.0, 1.0])
     """
-    height, width = _check_shape(shape, minimum=40)
+    height, width = check_shape(shape, minimum=40)
     x, y, _ = _pixel_grid((height, width))
     # Layout in units of the image height: u = x / H, v = y / H, so the
     # drawing is 1.5 units wide at the default aspect ratio.
@@ -320,12 +325,10 @@ def gallery_drawing(shape=(200, 300)) -> np.ndarray:
     # Five-pointed star: an inner pentagon plus five tip triangles.
     su, sv, outer, inner = 0.86, 0.52, 0.13, 0.055
     tips = [
-        (su + outer * np.sin(a), sv - outer * np.cos(a))
-        for a in np.deg2rad(np.arange(0, 360, 72))
+        (su + outer * np.sin(a), sv - outer * np.cos(a)) for a in np.deg2rad(np.arange(0, 360, 72))
     ]
     notches = [
-        (su + inner * np.sin(a), sv - inner * np.cos(a))
-        for a in np.deg2rad(np.arange(36, 396, 72))
+        (su + inner * np.sin(a), sv - inner * np.cos(a)) for a in np.deg2rad(np.arange(36, 396, 72))
     ]
     ink |= convex(notches)
     for k in range(5):
@@ -369,3 +372,205 @@ def gallery_drawing(shape=(200, 300)) -> np.ndarray:
     # Square frame cut open by the lower-right image border.
     ink |= box(1.25, 0.72, 2.0, 2.0) & ~box(1.30, 0.77, 2.0, 2.0)
     return ink.astype(np.float64)
+
+
+# -- the bump of notebook 05 ---------------------------------------------------
+
+
+def _square_side(size) -> int:
+    """The side of a square benchmark image, checked like every image shape."""
+    return check_shape((size, size), name="(size, size)")[0]
+
+
+#: Centre (x, y) of the bump, as fractions of the image side (off the pixel
+#: grid's symmetry axes, so that no two vertices have the same error by luck).
+BUMP_CENTRE = (0.47, 0.53)
+#: Standard deviation of the bump, as a fraction of the image side.
+BUMP_WIDTH = 0.2
+
+
+def bump_field(size, *, centre=BUMP_CENTRE, width=BUMP_WIDTH) -> np.ndarray:
+    """A Gaussian bump ``exp(-d^2 / (2 width^2))`` sampled on a square image.
+
+    The image covers the unit square: pixel (r, c) samples the point
+    ``(c, r) / (size - 1)``, so that the first and last pixel centres lie on
+    the square's sides.
+
+    Parameters
+    ----------
+    size : int
+        Number of pixels along each side, at least 2.
+    centre : (float, float), optional
+        Centre (x, y) in the unit square.
+    width : float, optional
+        Standard deviation in the unit square; positive.
+
+    Returns
+    -------
+    ndarray of float64, shape (size, size)
+        Values in (0, 1]; the level set at iso is a circle of radius
+        :func:`bump_radius` ``(iso, width)``.
+
+    Raises
+    ------
+    ValueError
+        If `size` is below 2 or `width` is not positive.
+
+    Examples
+    --------
+    >>> field = bump_field(5, centre=(0.5, 0.5))
+    >>> float(field[2, 2]), field.shape
+    (1.0, (5, 5))
+    """
+    size = _square_side(size)
+    if not width > 0:
+        raise ValueError(f"width must be positive, got {width}")
+    t = np.linspace(0.0, 1.0, size)
+    cx, cy = centre
+    squared = (t[None, :] - cx) ** 2 + (t[:, None] - cy) ** 2
+    return np.exp(-squared / (2.0 * width**2))
+
+
+def bump_radius(iso, width=BUMP_WIDTH) -> float:
+    """Radius, in the unit square, of the bump's level set at `iso`.
+
+    Solves ``exp(-r^2 / (2 width^2)) = iso`` for r.
+
+    Parameters
+    ----------
+    iso : float
+        Strictly between 0 and 1.
+    width : float, optional
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ValueError
+        If `iso` is not in (0, 1).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> round(bump_radius(np.exp(-0.5), width=0.2), 12)
+    0.2
+    """
+    iso = float(iso)
+    if not 0.0 < iso < 1.0:
+        raise ValueError(f"iso must lie strictly between 0 and 1, got {iso}")
+    return float(width * np.sqrt(-2.0 * np.log(iso)))
+
+
+# -- benchmark fields ----------------------------------------------------------
+# Two fields stress opposite ends of the workload.  ``metaballs``: eight large
+# blobs, a few long rings and almost no saddles, so the per-pixel passes
+# dominate.  ``noise``: white noise smoothed by a Gaussian of sigma 2 pixels,
+# contoured at 0: tens of thousands of rings at 4096 x 4096, millions of
+# vertices and thousands of saddle cells, so vertices and gluing dominate.
+# The metaballs are defined relative to the image size (every size shows the
+# same picture); the noise is a new sample for each size.
+
+
+#: Iso value of each benchmark field.
+BENCHMARK_ISO = {"metaballs": 1.0, "noise": 0.0}
+
+
+def benchmark_metaballs(size: int, seed: int = 0, n_balls: int = 8) -> np.ndarray:
+    """Return a metaball field of shape (size, size), float64.
+
+    The field is ``sum_i rho_i**2 / |p - c_i|**2`` with `n_balls` centres
+    ``c_i`` and radii ``rho_i`` drawn from a generator seeded with `seed`, in
+    coordinates where the image spans the unit square.  An isolated ball
+    reaches 1 at distance ``rho_i`` from its centre, so at iso 1 the field
+    has a few large rings (balls that are close merge into one blob).
+
+    Parameters
+    ----------
+    size : int
+        Side of the square image in pixels, at least 2.
+    seed : int, optional
+        Seed of the centres and radii.
+    n_balls : int, optional
+        Number of balls.
+
+    Returns
+    -------
+    ndarray of float64, shape (size, size)
+
+    Examples
+    --------
+    >>> z = benchmark_metaballs(64)
+    >>> z.shape, bool((z > 1).any()), bool((z <= 1).any())
+    ((64, 64), True, True)
+    """
+    size = _square_side(size)
+    rng = np.random.default_rng(seed)
+    centres = rng.uniform(0.2, 0.8, size=(n_balls, 2))
+    radii = rng.uniform(0.05, 0.09, size=n_balls)
+    coords = np.linspace(0.0, 1.0, size)
+    field = np.zeros((size, size))
+    # A tiny floor keeps the field finite if a pixel centre hits a ball centre.
+    tiny = 1e-12
+    for (cx, cy), rho in zip(centres, radii, strict=True):
+        dx2 = (coords - cx) ** 2
+        dy2 = (coords - cy) ** 2
+        field += rho**2 / (dy2[:, None] + dx2[None, :] + tiny)
+    return field
+
+
+def smoothed_noise(size: int, seed: int = 0, sigma: float = 2.0) -> np.ndarray:
+    """Return Gaussian-smoothed white noise of shape (size, size), float64.
+
+    Standard normal noise from a generator seeded with ``(seed, size)`` is
+    smoothed with :func:`scipy.ndimage.gaussian_filter` of width `sigma`
+    pixels.  Contoured at 0 it gives about one ring per 460 pixels, a
+    vertex per 4.5 pixels and a saddle cell per 3,800 cells.
+
+    Parameters
+    ----------
+    size : int
+        Side of the square image in pixels, at least 2.
+    seed : int, optional
+        Seed of the noise.
+    sigma : float, optional
+        Standard deviation of the Gaussian in pixels.
+
+    Returns
+    -------
+    ndarray of float64, shape (size, size)
+
+    Examples
+    --------
+    >>> z = smoothed_noise(64)
+    >>> z.shape, bool(np.array_equal(z, smoothed_noise(64)))
+    ((64, 64), True)
+    """
+    size = _square_side(size)
+    rng = np.random.default_rng([int(seed), size])
+    noise = rng.standard_normal((size, size))
+    return ndimage.gaussian_filter(noise, sigma=sigma)
+
+
+#: The benchmark fields by name.
+BENCHMARK_FIELDS = {"metaballs": benchmark_metaballs, "noise": smoothed_noise}
+
+
+def benchmark_field(name: str, size: int, seed: int = 0) -> tuple[np.ndarray, float]:
+    """Return ``(image, iso)`` for the field called `name`.
+
+    Raises
+    ------
+    ValueError
+        If `name` is not one of :data:`BENCHMARK_FIELDS`.
+
+    Examples
+    --------
+    >>> image, iso = benchmark_field("noise", 32)
+    >>> image.shape, iso
+    ((32, 32), 0.0)
+    """
+    if name not in BENCHMARK_FIELDS:
+        raise ValueError(f"unknown field {name!r}; choose from {sorted(BENCHMARK_FIELDS)}")
+    return BENCHMARK_FIELDS[name](size, seed), BENCHMARK_ISO[name]
