@@ -39,6 +39,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ._rings import signed_areas, successors
+
 __all__ = [
     "RADIUS_FRACTION",
     "CENTRE_OFFSET",
@@ -201,17 +203,6 @@ def sampled_circle(
     return SampledCircle(image=image, iso=0.0, centre=(cx, cy), radius=radius)
 
 
-def _ring_successors(offsets, closed, n_vertices):
-    """Index of the next vertex of every vertex (wrapping in closed rings),
-    and a mask of the vertices that have one (the last of an open chain has none)."""
-    following = np.arange(1, n_vertices + 1)
-    last = offsets[1:] - 1
-    following[last] = offsets[:-1]
-    has_next = np.ones(n_vertices, dtype=bool)
-    has_next[last[~closed]] = False
-    return following, has_next
-
-
 def circle_errors(contours, centre, radius) -> CircleErrors:
     """Measure how far the polygon of `contours` lies from a circle.
 
@@ -269,15 +260,14 @@ def circle_errors(contours, centre, radius) -> CircleErrors:
     cx, cy = (float(v) for v in centre)
     vertex_distance = np.abs(np.hypot(vertices[:, 0] - cx, vertices[:, 1] - cy) - radius)
 
-    following, has_next = _ring_successors(offsets, closed, n)
+    following = successors(offsets)
+    has_next = np.ones(n, dtype=bool)
+    has_next[offsets[1:][~closed] - 1] = False  # the last vertex of an open chain
     start = np.flatnonzero(has_next)
     midpoints = 0.5 * (vertices[start] + vertices[following[start]])
     midpoint_distance = np.abs(np.hypot(midpoints[:, 0] - cx, midpoints[:, 1] - cy) - radius)
 
-    x, y = vertices[:, 0], vertices[:, 1]
-    cross = x * y[following] - x[following] * y
-    ring_area = 0.5 * np.add.reduceat(cross, offsets[:-1])
-    area = float(ring_area[closed].sum())
+    area = float(signed_areas(vertices, offsets)[closed].sum())
     true_area = np.pi * radius**2
     return CircleErrors(
         max_vertex_distance=float(vertex_distance.max()),

@@ -54,55 +54,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._rings import at_inside_pixel, lattice_keys, reversed_order, ring_of_vertex, successors
 from ._validation import as_image, as_iso
-from .contours import Contours
+from .contours import Band
 from .dual_grid import cell_cases
 from .gluing import glue_rings
 from .pipeline import marching_squares
 
 __all__ = ["bands", "Band"]
-
-
-class Band(Contours):
-    """The rings of a filled band ``lower < value <= upper``.
-
-    A :class:`~marching_squares.Contours` (all its attributes and methods
-    apply; ``iso`` is the lower level) with the two levels as attributes.
-    Its ``cases`` are those of the band's mask.
-
-    Attributes
-    ----------
-    lower, upper : float
-        The levels of the band.
-    """
-
-    __slots__ = ("_lower", "_upper")
-
-    def __init__(self, vertices, offsets, vertex_pixels, cases, lower, upper, shape, saddle):
-        closed = np.ones(len(offsets) - 1, dtype=bool)
-        super().__init__(vertices, offsets, closed, vertex_pixels, cases, lower, shape, saddle)
-        object.__setattr__(self, "_lower", float(lower))
-        object.__setattr__(self, "_upper", float(upper))
-
-    lower = property(lambda self: self._lower, doc="The lower level (excluded).")
-    upper = property(lambda self: self._upper, doc="The upper level (included).")
-
-    @classmethod
-    def empty(cls, shape, lower, upper, saddle="mean", cases=None) -> Band:
-        """A band without rings, for an image of the given shape."""
-        height, width = shape
-        if cases is None:
-            cases = np.full((max(height - 1, 0), max(width - 1, 0)), 15, dtype=np.uint8)
-        return cls(
-            np.zeros((0, 2)), np.zeros(1, np.int64), np.zeros((0, 2), np.int64), cases,
-            lower, upper, shape, saddle,
-        )
-
-    def __repr__(self) -> str:
-        return (
-            f"<Band {self._lower:g} < value <= {self._upper:g}: {len(self)} rings, "
-            f"{len(self.vertices)} vertices; image shape {self.shape}, saddle={self.saddle!r}>"
-        )
 
 
 def bands(image, lo=None, hi=None, *, levels=None, interpolate=True, saddle="mean"):
@@ -203,20 +162,12 @@ def _band_cases(values, invalid, lower, upper) -> np.ndarray:
     return cell_cases(mask)
 
 
-def _reversed_rings(contours):
-    """Vertex order of the rings of `contours`, each ring reversed."""
-    offsets = np.asarray(contours.offsets)
-    lengths = np.diff(offsets)
-    ring = np.repeat(np.arange(lengths.size), lengths)
-    local = np.arange(offsets[-1]) - offsets[ring]
-    return offsets[ring] + lengths[ring] - 1 - local
-
-
-def _successors(offsets) -> np.ndarray:
-    n = int(offsets[-1])
-    following = np.arange(1, n + 1)
-    following[offsets[1:] - 1] = offsets[:-1]
-    return following
+def _band_of(vertices, offsets, pixels, cases, low, high) -> Band:
+    """The Band of the given rings, between the results `low` and `high`."""
+    closed = np.ones(len(offsets) - 1, dtype=bool)
+    return Band(
+        vertices, offsets, closed, pixels, cases, low.iso, low.shape, low.saddle, upper=high.iso
+    )
 
 
 def _band(values, invalid, low, high) -> Band:
@@ -225,31 +176,28 @@ def _band(values, invalid, low, high) -> Band:
     shape, saddle = low.shape, low.saddle
     cases = _band_cases(values, invalid, lower, upper)
     if shape[0] < 2 or shape[1] < 2:
-        return Band.empty(shape, lower, upper, saddle, cases)
-    reverse = _reversed_rings(high)
+        return Band.empty(shape, lower, saddle, cases, upper=upper)
+    reverse = reversed_order(high.offsets)
     n_low = len(low.vertices)
     vertices = np.concatenate([low.vertices, high.vertices[reverse]])
     pixels = np.concatenate([low.vertex_pixels, high.vertex_pixels[reverse]])
     offsets = np.concatenate([low.offsets, high.offsets[1:] + n_low])
     if len(vertices) == 0:
-        return Band.empty(shape, lower, upper, saddle, cases)
+        return Band.empty(shape, lower, saddle, cases, upper=upper)
 
     # Points where a vertex at lo and a vertex at hi coincide: pixel centres
     # above hi next to the border or a missing pixel, pixels exactly at hi
     # there, and (without interpolation) the midpoints of grid edges from
     # below lo to above hi.  All lie on the half-integer lattice.
-    x2, y2 = 2.0 * vertices[:, 0], 2.0 * vertices[:, 1]
-    lattice = np.flatnonzero((x2 == np.floor(x2)) & (y2 == np.floor(y2)))
+    lattice, lattice_key = lattice_keys(vertices, shape[1])
     key = np.full(len(vertices), -1, dtype=np.int64)
-    key[lattice] = y2[lattice].astype(np.int64) * (2 * shape[1] + 1) + x2[lattice].astype(
-        np.int64
-    )
+    key[lattice] = lattice_key
     from_low = lattice < n_low
     common = np.intersect1d(key[lattice[from_low]], key[lattice[~from_low]])
     shared = lattice[np.isin(key[lattice], common)]
     if shared.size == 0:
-        return Band(vertices, offsets, pixels, cases, lower, upper, shape, saddle)
-    successor = _successors(offsets)
+        return _band_of(vertices, offsets, pixels, cases, low, high)
+    successor = successors(offsets)
     with np.errstate(invalid="ignore"):
         inside_low = values > np.float64(lower)
         inside_high = values > np.float64(upper)
@@ -260,16 +208,17 @@ def _band(values, invalid, low, high) -> Band:
     # Only the rings through a shared point change: re-glue just those, and
     # keep every other ring as it is.
     lengths = np.diff(offsets)
-    ring = np.repeat(np.arange(lengths.size), lengths)
+    ring = ring_of_vertex(offsets)
     touched = np.zeros(lengths.size, dtype=bool)
     touched[ring[shared]] = True
     is_touched = touched[ring]
     order, new_offsets = _glue(successor, np.flatnonzero(is_touched))
     kept = np.flatnonzero(~is_touched)
     order = np.concatenate([kept, order])
-    new_offsets = np.concatenate([np.cumsum(np.concatenate([[0], lengths[~touched]])),
-                                  new_offsets[1:] + kept.size])
-    return Band(vertices[order], new_offsets, pixels[order], cases, lower, upper, shape, saddle)
+    new_offsets = np.concatenate(
+        [np.cumsum(np.concatenate([[0], lengths[~touched]])), new_offsets[1:] + kept.size]
+    )
+    return _band_of(vertices[order], new_offsets, pixels[order], cases, low, high)
 
 
 def _relink(vertices, successor, shared, key, n_low, inside_low, inside_high) -> np.ndarray:
@@ -312,9 +261,9 @@ def _relink(vertices, successor, shared, key, n_low, inside_low, inside_high) ->
     low_edge = key[low_tails] * stride + key[successor[low_tails]]
     high_reversed = key[successor[high_tails]] * stride + key[high_tails]
     common = np.intersect1d(low_edge, high_reversed)
-    cancelled = np.concatenate([
-        low_tails[np.isin(low_edge, common)], high_tails[np.isin(high_reversed, common)]
-    ])
+    cancelled = np.concatenate(
+        [low_tails[np.isin(low_edge, common)], high_tails[np.isin(high_reversed, common)]]
+    )
     out_cut = np.zeros(n, dtype=bool)  # out(v) is cancelled
     out_cut[cancelled] = True
     in_cut = np.zeros(n, dtype=bool)  # in(v) is cancelled
@@ -376,8 +325,8 @@ def _relink(vertices, successor, shared, key, n_low, inside_low, inside_high) ->
         near = np.concatenate([o_in, o_out])
         low = is_low[near]
         ends = (vertices[near], vertices[far])
-        in_low = _at_inside_pixel(ends[0], inside_low) | _at_inside_pixel(ends[1], inside_low)
-        in_high = _at_inside_pixel(ends[0], inside_high) | _at_inside_pixel(ends[1], inside_high)
+        in_low = _at_either_end(ends, inside_low)
+        in_high = _at_either_end(ends, inside_high)
         level_inside = np.where(low, in_low, in_high)
         band_inside = np.where(low, level_inside, ~level_inside)
         tie = np.where(is_out, ~band_inside, band_inside)
@@ -405,13 +354,12 @@ def _relink(vertices, successor, shared, key, n_low, inside_low, inside_high) ->
     return _remove_spikes(vertices, new_successor, relinked)
 
 
-def _at_inside_pixel(points, inside) -> np.ndarray:
-    """Whether each point is the centre of a pixel where `inside` is True."""
-    x, y = points[:, 0], points[:, 1]
-    centre = (x == np.floor(x)) & (y == np.floor(y))
-    result = np.zeros(len(points), dtype=bool)
-    result[centre] = inside[y[centre].astype(np.int64), x[centre].astype(np.int64)]
-    return result
+def _at_either_end(ends, inside) -> np.ndarray:
+    """Whether either end point of each edge is the centre of an `inside` pixel."""
+    near, far = ends
+    return at_inside_pixel(near[:, 0], near[:, 1], inside) | at_inside_pixel(
+        far[:, 0], far[:, 1], inside
+    )
 
 
 def _remove_spikes(vertices, successor, candidates) -> np.ndarray:
@@ -477,7 +425,6 @@ def _glue(successor, subset):
     keep = lengths >= 3
     if keep.all():
         return order, offsets
-    ring = np.repeat(np.arange(lengths.size), lengths)
-    order = order[keep[ring]]
+    order = order[keep[ring_of_vertex(offsets)]]
     new_offsets = np.concatenate([[0], np.cumsum(lengths[keep])])
     return order, new_offsets

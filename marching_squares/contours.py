@@ -1,10 +1,31 @@
-"""The result type of :func:`marching_squares.marching_squares`."""
+"""The result types: :class:`Contours` and its filled-band form :class:`Band`.
+
+Both are immutable containers of flat ring arrays.  The nesting of the rings
+is computed by :mod:`marching_squares.hierarchy` and the exports by
+:mod:`marching_squares.export`; those modules work on the arrays of any
+object with these attributes and never import this one, so the dependency
+runs one way: ``contours`` -> ``hierarchy``, ``export`` -> ``_rings``.
+
+Results pickle (every protocol) and copy: the lazily built ``cases`` and
+``vertex_pixels`` are materialized on the way, so a result can come back
+from a process pool.
+"""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-__all__ = ["Contours"]
+from . import export, hierarchy
+from ._rings import ring_of_vertex, signed_areas
+
+__all__ = ["Contours", "Band"]
+
+
+def _rebuild(cls, args, keywords):
+    """Call ``cls(*args, **keywords)``: how pickle and copy rebuild a result."""
+    return cls(*args, **keywords)
 
 
 def _frozen(array, dtype, copy=True) -> np.ndarray:
@@ -79,8 +100,9 @@ class Contours:
         "_cache",
     )
 
-    def __init__(self, vertices, offsets, closed, vertex_pixels, cases, iso, shape, saddle,
-                 *, _copy=True):
+    def __init__(
+        self, vertices, offsets, closed, vertex_pixels, cases, iso, shape, saddle, *, _copy=True
+    ):
         vertices = _frozen(vertices, np.float64, _copy).reshape(-1, 2)
         offsets = _frozen(offsets, np.int64, _copy)
         closed = _frozen(closed, bool, _copy)
@@ -125,20 +147,87 @@ class Contours:
         return cls(*args, _copy=False)
 
     @classmethod
-    def empty(cls, shape, iso, saddle="mean", cases=None) -> Contours:
-        """Contours with no ring, for an image of the given shape."""
+    def empty(cls, shape, iso, saddle="mean", cases=None, **keywords) -> Contours:
+        """Contours with no ring, for an image of the given shape.
+
+        Parameters
+        ----------
+        shape : (int, int)
+            Shape (H, W) of the image.
+        iso : float
+            The iso value.
+        saddle : str, optional
+            The saddle rule's name.
+        cases : ndarray of uint8, shape (H - 1, W - 1), optional
+            Default: every cell wholly outside (case 15).
+        **keywords
+            Further keyword arguments of the constructor (``upper`` for a
+            :class:`Band`).
+
+        Returns
+        -------
+        Contours
+
+        Examples
+        --------
+        >>> empty = Contours.empty((3, 4), 0.5)
+        >>> len(empty), empty.cases.shape
+        (0, (2, 3))
+        """
         height, width = shape
         if cases is None:
             cases = np.full((max(height - 1, 0), max(width - 1, 0)), 15, dtype=np.uint8)
         return cls(
-            np.zeros((0, 2)), np.zeros(1, np.int64), np.zeros(0, bool),
-            np.zeros((0, 2), np.int64), cases, iso, shape, saddle,
+            np.zeros((0, 2)),
+            np.zeros(1, np.int64),
+            np.zeros(0, bool),
+            np.zeros((0, 2), np.int64),
+            cases,
+            iso,
+            shape,
+            saddle,
+            **keywords,
         )
+
+    # -- pickle and copy --------------------------------------------------
+    def _constructor_arguments(self) -> tuple[tuple, dict]:
+        """The positional and keyword arguments that rebuild this result.
+
+        Reading ``vertex_pixels`` and ``cases`` through their properties
+        builds them if they were passed lazily.
+        """
+        arguments = (
+            self._vertices,
+            self._offsets,
+            self._closed,
+            self.vertex_pixels,
+            self.cases,
+            self._iso,
+            self._shape,
+            self._saddle,
+        )
+        return arguments, {}
+
+    def __reduce__(self):
+        """Pickle by the constructor's arguments (every field, materialized)."""
+        arguments, keywords = self._constructor_arguments()
+        return _rebuild, (type(self), arguments, keywords)
+
+    def __copy__(self):
+        """A new result sharing the read-only arrays (they cannot change)."""
+        arguments, keywords = self._constructor_arguments()
+        return type(self)(*arguments, _copy=False, **keywords)
+
+    def __deepcopy__(self, memo):
+        """A new result with its own read-only copies of every array."""
+        arguments, keywords = self._constructor_arguments()
+        return type(self)(*arguments, **keywords)
 
     # -- arrays ----------------------------------------------------------
     vertices = property(lambda self: self._vertices, doc="Vertex positions (N, 2) as (x, y).")
     offsets = property(lambda self: self._offsets, doc="Ring boundaries (R + 1,).")
     closed = property(lambda self: self._closed, doc="Whether each ring is closed (R,).")
+
     @property
     def vertex_pixels(self) -> np.ndarray:
         """The two flat pixel indices that each vertex lies between, (N, 2)."""
@@ -153,6 +242,7 @@ class Contours:
         if callable(self._cases):
             object.__setattr__(self, "_cases", _frozen(self._cases(), np.uint8, copy=False))
         return self._cases
+
     iso = property(lambda self: self._iso, doc="The iso value.")
     shape = property(lambda self: self._shape, doc="Shape (H, W) of the input image.")
     saddle = property(lambda self: self._saddle, doc="The saddle rule used.")
@@ -175,30 +265,45 @@ class Contours:
         return np.diff(self._offsets)
 
     def ring_index(self) -> np.ndarray:
-        """The ring of each vertex, shape (N,)."""
-        return np.repeat(np.arange(len(self)), self.ring_lengths())
+        """The ring of each vertex.
+
+        Returns
+        -------
+        ndarray of int64, shape (N,)
+
+        Examples
+        --------
+        >>> from marching_squares import marching_squares
+        >>> image = np.zeros((5, 7)); image[1:4, 1] = 1; image[1:4, 5] = 1
+        >>> marching_squares(image, 0.5).ring_index().tolist()
+        [0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1]
+        """
+        return ring_of_vertex(self._offsets)
 
     def signed_areas(self) -> np.ndarray:
-        """Signed area of each ring by the shoelace formula, shape (R,).
+        """Signed area of each ring by the shoelace formula.
 
         Positive for outer boundaries, negative for holes.  An open chain is
         measured as if closed by the segment from its last vertex back to its
         first.
+
+        Returns
+        -------
+        ndarray of float64, shape (R,)
+
+        Examples
+        --------
+        >>> from marching_squares import marching_squares
+        >>> image = np.zeros((6, 6)); image[1:5, 1:5] = 1; image[2:4, 2:4] = 0
+        >>> marching_squares(image, 0.5).signed_areas().tolist()
+        [15.5, -3.5]
         """
-        if len(self) == 0:
-            return np.zeros(0)
-        x, y = self._vertices[:, 0], self._vertices[:, 1]
-        following = np.arange(1, len(x) + 1)
-        following[self._offsets[1:] - 1] = self._offsets[:-1]
-        cross = x * y[following] - x[following] * y
-        return 0.5 * np.add.reduceat(cross, self._offsets[:-1])
+        return signed_areas(self._vertices, self._offsets)
 
     # -- hierarchy (see marching_squares.hierarchy) ------------------------
     def _hierarchy(self):
         if "hierarchy" not in self._cache:
-            from .hierarchy import ring_hierarchy
-
-            parents, depth = ring_hierarchy(self)
+            parents, depth = hierarchy.ring_hierarchy(self)
             parents.flags.writeable = False
             depth.flags.writeable = False
             self._cache["hierarchy"] = (parents, depth)
@@ -226,9 +331,7 @@ class Contours:
         Raises ValueError if `ring` is itself a hole, IndexError if it is out
         of range.
         """
-        from .hierarchy import holes_of
-
-        return holes_of(self.parents, self.depth, ring)
+        return hierarchy.holes_of(self.parents, self.depth, ring)
 
     def shapes(self) -> list[tuple[int, np.ndarray]]:
         """Every outer ring with its holes: a list of ``(outer, holes)``.
@@ -236,9 +339,7 @@ class Contours:
         `outer` is a ring index and `holes` an int array of ring indices; the
         shapes come in the order of their outer rings.
         """
-        from .hierarchy import shapes
-
-        return shapes(self.parents, self.depth)
+        return hierarchy.shapes(self.parents, self.depth)
 
     # -- export (see marching_squares.export) -----------------------------
     def to_shapely(self):
@@ -247,9 +348,7 @@ class Contours:
         Its area is ``signed_areas().sum()``.  Needs shapely >= 2.1 (the
         ``geo`` extra); see :func:`marching_squares.export.to_shapely`.
         """
-        from .export import to_shapely
-
-        return to_shapely(self)
+        return export.to_shapely(self)
 
     def to_geojson(self, transform=None) -> dict:
         """The inside region as an RFC 7946 GeoJSON MultiPolygon dict.
@@ -257,9 +356,7 @@ class Contours:
         `transform` is an optional affine map (a, b, c, d, e, f) from pixel
         to world coordinates; see :func:`marching_squares.export.to_geojson`.
         """
-        from .export import to_geojson
-
-        return to_geojson(self, transform)
+        return export.to_geojson(self, transform)
 
     def to_svg(self, **options) -> str:
         """An SVG document of the shapes, sized to the image.
@@ -267,21 +364,35 @@ class Contours:
         Options (fill, stroke, fill_rule, ...) as for
         :func:`marching_squares.export.to_svg`.
         """
-        from .export import to_svg
+        return export.to_svg(self, **options)
 
-        return to_svg(self, **options)
+    def to_path(self, rings=None, *, allow_open=False):
+        """Rings as one compound matplotlib Path; see :func:`marching_squares.export.to_path`.
 
-    def to_path(self):
-        """All rings as one matplotlib Path, for filled drawing."""
-        from .export import to_path
+        Parameters
+        ----------
+        rings : sequence of int, optional
+            The ring indices to include; default every ring.
+        allow_open : bool, optional
+            Draw open chains (``pad=False``) as open subpaths instead of
+            raising ValueError.
 
-        return to_path(self)
+        Returns
+        -------
+        matplotlib.path.Path
+
+        Examples
+        --------
+        >>> from marching_squares import marching_squares
+        >>> image = np.zeros((4, 4)); image[1:3, 1:3] = 1
+        >>> len(marching_squares(image, 0.5).to_path().vertices)
+        9
+        """
+        return export.to_path(self, rings, allow_open=allow_open)
 
     def plot(self, ax=None, *, filled=True, **kwargs):
         """Draw on a matplotlib Axes; see :func:`marching_squares.export.plot`."""
-        from .export import plot
-
-        return plot(self, ax, filled=filled, **kwargs)
+        return export.plot(self, ax, filled=filled, **kwargs)
 
     # -- container protocol ---------------------------------------------
     def __len__(self) -> int:
@@ -310,4 +421,73 @@ class Contours:
         return (
             f"<Contours: {', '.join(parts)}; iso={self._iso:g}, "
             f"image shape {self._shape}, saddle={self._saddle!r}>"
+        )
+
+
+class Band(Contours):
+    """The rings of a filled band ``lower < value <= upper``.
+
+    A :class:`Contours` with the same constructor and the same attributes,
+    plus the upper level: ``iso`` is the lower level (also ``lower``), and
+    ``upper`` the upper one.  Every ring is closed; ``cases`` are those of
+    the band's mask.  Build bands with :func:`marching_squares.bands`.
+
+    Parameters
+    ----------
+    vertices, offsets, closed, vertex_pixels, cases, iso, shape, saddle
+        As for :class:`Contours`; `iso` is the lower level and every entry
+        of `closed` must be True.
+    upper : float, optional
+        The upper level, above `iso`.  The default, infinity, makes the
+        band the whole region above `iso`.
+
+    Attributes
+    ----------
+    lower, upper : float
+        The levels of the band.
+
+    Examples
+    --------
+    >>> band = Band.empty((3, 3), 0.0, upper=1.0)
+    >>> band.lower, band.upper, len(band)
+    (0.0, 1.0, 0)
+    """
+
+    __slots__ = ("_upper",)
+
+    def __init__(
+        self,
+        vertices,
+        offsets,
+        closed,
+        vertex_pixels,
+        cases,
+        iso,
+        shape,
+        saddle,
+        *,
+        upper=math.inf,
+        _copy=True,
+    ):
+        super().__init__(
+            vertices, offsets, closed, vertex_pixels, cases, iso, shape, saddle, _copy=_copy
+        )
+        if not self._closed.all():
+            raise ValueError("a Band's rings must all be closed; got open chains in closed")
+        upper = float(upper)
+        if not upper > self._iso:
+            raise ValueError(f"upper must be above the lower level {self._iso!r}, got {upper!r}")
+        object.__setattr__(self, "_upper", upper)
+
+    lower = property(lambda self: self._iso, doc="The lower level (excluded), the same as iso.")
+    upper = property(lambda self: self._upper, doc="The upper level (included).")
+
+    def _constructor_arguments(self) -> tuple[tuple, dict]:
+        arguments, keywords = super()._constructor_arguments()
+        return arguments, {**keywords, "upper": self._upper}
+
+    def __repr__(self) -> str:
+        return (
+            f"<Band {self._iso:g} < value <= {self._upper:g}: {len(self)} rings, "
+            f"{len(self.vertices)} vertices; image shape {self.shape}, saddle={self.saddle!r}>"
         )
