@@ -7,7 +7,14 @@ import operator
 
 import numpy as np
 
-__all__ = ["as_image", "as_iso", "check_shape", "positive_finite", "nonnegative_finite"]
+__all__ = [
+    "as_image",
+    "as_iso",
+    "check_shape",
+    "positive_finite",
+    "nonnegative_finite",
+    "check_count",
+]
 
 
 def as_image(image) -> tuple[np.ndarray, np.ndarray | None]:
@@ -195,3 +202,30 @@ def nonnegative_finite(value, name: str) -> float:
     if not np.isfinite(number) or number < 0:
         raise ValueError(f"{name} must be finite and non-negative, got {value!r}")
     return number
+
+
+def check_count(value, name: str, *, minimum: int = 0) -> int:
+    """Return a count argument as a Python int after checking it is >= `minimum`.
+
+    Raises
+    ------
+    TypeError
+        If `value` is not an integer (booleans and floats are refused).
+    ValueError
+        If it is below `minimum`.
+
+    Examples
+    --------
+    >>> check_count(3, "n", minimum=1)
+    3
+    """
+    if isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be an integer, got {value!r}")
+    try:
+        count = operator.index(value)
+    except TypeError:
+        raise TypeError(f"{name} must be an integer, got {value!r}") from None
+    if count < minimum:
+        bound = "non-negative" if minimum == 0 else f"at least {minimum}"
+        raise ValueError(f"{name} must be {bound}, got {value!r}")
+    return count

@@ -72,13 +72,12 @@ Examples
 
 from __future__ import annotations
 
-import operator
 from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_shape, nonnegative_finite, positive_finite
+from ._validation import check_count, check_shape, nonnegative_finite, positive_finite
 
 __all__ = [
     "DEFAULT_ISO",
@@ -340,14 +339,7 @@ class Metaballs:
         >>> [round(float(s), 12) for s in np.hypot(*balls.velocities.T)]
         [1.0, 1.0, 1.0]
         """
-        if isinstance(n, bool):
-            raise TypeError(f"n must be an integer, got {n!r}")
-        try:
-            n = operator.index(n)
-        except TypeError:
-            raise TypeError(f"n must be an integer, got {n!r}") from None
-        if n < 1:
-            raise ValueError(f"n must be at least 1, got {n!r}")
+        n = check_count(n, "n", minimum=1)
         width = positive_finite(width, "width")
         height = positive_finite(height, "height")
         if speed is None:
@@ -574,14 +566,7 @@ class Metaballs:
         >>> [f.shape for _, f in balls.frames(2, dt=0.1, shape=(4, 5))]
         [(4, 5), (4, 5)]
         """
-        if isinstance(n_frames, bool):
-            raise TypeError(f"n_frames must be an integer, got {n_frames!r}")
-        try:
-            n_frames = operator.index(n_frames)
-        except TypeError:
-            raise TypeError(f"n_frames must be an integer, got {n_frames!r}") from None
-        if n_frames < 0:
-            raise ValueError(f"n_frames must be non-negative, got {n_frames!r}")
+        n_frames = check_count(n_frames, "n_frames")
         dt = nonnegative_finite(dt, "dt")
         if shape is not None:
             shape = check_shape(shape, minimum=1)
