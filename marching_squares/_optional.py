@@ -19,6 +19,9 @@ __all__ = ["import_optional", "install_hint"]
 #: The distribution name that ``pip install`` takes.
 DISTRIBUTION = "marching-squares"
 
+#: Import names whose distribution (what pip installs) is called otherwise.
+DISTRIBUTION_OF = {"PIL": "Pillow", "skimage": "scikit-image", "yaml": "PyYAML"}
+
 
 def install_hint(extra: str) -> str:
     """The command that installs the extra ``extra`` of marching-squares.
@@ -62,9 +65,12 @@ def import_optional(module: str, *, extra: str, purpose: str) -> ModuleType:
     ------
     ImportError
         If the module (or a package it needs) cannot be imported.  The message
-        reads ``"<purpose> needs <top-level package>; install it with
+        reads ``"<purpose> needs <package>; install it with
         pip install "marching-squares[<extra>]""`` followed by the original
-        error; the original error is chained as ``__cause__``.
+        error, where ``<package>`` is the distribution that provides the
+        top-level module (``Pillow`` for ``PIL``); the original error is
+        chained as ``__cause__`` and the top-level module is the error's
+        ``name``.
 
     Examples
     --------
@@ -78,6 +84,7 @@ def import_optional(module: str, *, extra: str, purpose: str) -> ModuleType:
     try:
         return importlib.import_module(module)
     except ImportError as exc:
-        package = module.partition(".")[0]
+        top_level = module.partition(".")[0]
+        package = DISTRIBUTION_OF.get(top_level, top_level)
         message = f"{purpose} needs {package}; install it with {install_hint(extra)} ({exc})"
-        raise ImportError(message, name=package) from exc
+        raise ImportError(message, name=top_level) from exc

@@ -10,14 +10,24 @@ the extra that provides them.
 
 from __future__ import annotations
 
+import ast
+import importlib.metadata
 import json
+import re
 import subprocess
 import sys
 import textwrap
+from pathlib import Path
 
 import pytest
 
+import marching_squares
 from marching_squares._optional import import_optional, install_hint
+
+try:  # Python >= 3.11
+    import tomllib
+except ModuleNotFoundError:  # pragma: no cover - Python 3.10
+    tomllib = pytest.importorskip("tomli")
 
 #: Packages a core install (NumPy + SciPy) does not have.
 BLOCKED = (
@@ -97,6 +107,21 @@ def test_missing_module_error_names_purpose_package_and_command(extra):
     assert f'pip install "marching-squares[{extra}]"' in message
     assert info.value.name == missing
     assert isinstance(info.value.__cause__, ImportError)
+
+
+def test_error_names_the_distribution_not_the_import_name():
+    body = """
+        from marching_squares._optional import import_optional
+        try:
+            import_optional("PIL.Image", extra="cli", purpose="Reading an image file")
+        except ImportError as exc:
+            print(exc.name, "|", exc)
+    """
+    result = run_blocked(body)
+    assert result.returncode == 0, result.stderr
+    name, _, message = result.stdout.partition(" | ")
+    assert name == "PIL"
+    assert message.startswith("Reading an image file needs Pillow;")
 
 
 def test_install_hint_quotes_the_brackets_for_the_shell():
@@ -271,3 +296,61 @@ def test_trace_without_pillow_names_the_cli_extra(tmp_path):
     assert result.returncode == 1
     assert 'pip install "marching-squares[cli]"' in result.stderr
     assert result.stderr.count("\n") == 1, "the error is one line"
+
+
+# -- every import_optional call names an extra that installs the module ------
+
+PACKAGE_DIR = Path(marching_squares.__file__).resolve().parent
+PYPROJECT = PACKAGE_DIR.parent / "pyproject.toml"
+
+
+def import_optional_calls() -> list[tuple[str, str, str]]:
+    """(file, module, extra) of every literal ``import_optional(...)`` call in the package."""
+    calls = []
+    for path in sorted(PACKAGE_DIR.rglob("*.py")):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            if not (
+                isinstance(node, ast.Call) and getattr(node.func, "id", None) == "import_optional"
+            ):
+                continue
+            keywords = {k.arg: k.value for k in node.keywords}
+            module, extra = node.args[0], keywords["extra"]
+            if isinstance(module, ast.Constant) and isinstance(extra, ast.Constant):
+                calls.append((path.name, module.value, extra.value))
+    return calls
+
+
+def extra_distributions(extra: str) -> set[str]:
+    """Normalised names of the distributions an extra installs, self-references expanded."""
+    table = tomllib.loads(PYPROJECT.read_text(encoding="utf-8"))["project"]["optional-dependencies"]
+    names, pending, seen = set(), [extra], set()
+    while pending:
+        current = pending.pop()
+        if current in seen:
+            continue
+        seen.add(current)
+        for spec in table[current]:
+            match = re.match(r"([A-Za-z0-9_.\-]+)(?:\[([^\]]*)\])?", spec)
+            name = re.sub(r"[-_.]+", "-", match.group(1)).lower()
+            if name == "marching-squares":
+                pending.extend(e.strip() for e in match.group(2).split(","))
+            else:
+                names.add(name)
+    return names
+
+
+def test_the_package_uses_import_optional():
+    assert {module.partition(".")[0] for _, module, _ in import_optional_calls()} >= {"PIL"}
+
+
+@pytest.mark.parametrize(("file", "module", "extra"), import_optional_calls())
+def test_import_optional_names_an_extra_that_installs_the_module(file, module, extra):
+    top = module.partition(".")[0]
+    providers = importlib.metadata.packages_distributions().get(top)
+    assert providers, f"{file}: {top} is not installed here, cannot tell its distribution"
+    provided = {re.sub(r"[-_.]+", "-", name).lower() for name in providers}
+    assert provided & extra_distributions(extra), (
+        f"{file}: import_optional({module!r}, extra={extra!r}) but extra {extra!r} "
+        f"installs none of {sorted(provided)}"
+    )
