@@ -85,7 +85,12 @@ class Contours:
     see :mod:`marching_squares.hierarchy`) is computed on first use and
     cached; the exports (``to_shapely``, ``to_geojson``, ``to_svg``,
     ``to_path``, ``plot``) live in :mod:`marching_squares.export`.  All need
-    closed rings (``pad=True``), except ``plot(filled=False)``.
+    closed rings (``pad=True``), except ``plot(filled=False)`` and
+    ``to_path(allow_open=True)``.
+
+    Results pickle with every protocol and copy with :mod:`copy`; the copies
+    are read-only too.  :class:`Band` is a Contours with the same
+    constructor and an ``upper`` level.
     """
 
     __slots__ = (

@@ -132,16 +132,13 @@ def proper_crossings(segments, tol: float = 1e-12) -> list[tuple[int, int]]:
     q, q2 = s[j, 0], s[j, 1]
 
     def orient(a, b, c):
-        return (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (
-            c[:, 0] - a[:, 0]
-        )
+        return (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
 
     scale = (np.abs(s).max() + 1.0) ** 2 * tol
     o1, o2 = orient(p, p2, q), orient(p, p2, q2)
     o3, o4 = orient(q, q2, p), orient(q, q2, p2)
-    cross = (
-        (((o1 > scale) & (o2 < -scale)) | ((o1 < -scale) & (o2 > scale)))
-        & (((o3 > scale) & (o4 < -scale)) | ((o3 < -scale) & (o4 > scale)))
+    cross = (((o1 > scale) & (o2 < -scale)) | ((o1 < -scale) & (o2 > scale))) & (
+        ((o3 > scale) & (o4 < -scale)) | ((o3 < -scale) & (o4 > scale))
     )
     return [(int(a), int(b)) for a, b in zip(i[cross], j[cross], strict=True)]
 

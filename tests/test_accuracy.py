@@ -69,8 +69,9 @@ def test_quadratic_field_has_the_same_circle_and_unit_gradient_on_it():
 def test_sampled_circle_default_geometry():
     circle = sampled_circle(101)
     assert circle.radius == pytest.approx(RADIUS_FRACTION * 100)
-    assert circle.centre == pytest.approx(((0.5 + CENTRE_OFFSET[0]) * 100,
-                                           (0.5 + CENTRE_OFFSET[1]) * 100))
+    assert circle.centre == pytest.approx(
+        ((0.5 + CENTRE_OFFSET[0]) * 100, (0.5 + CENTRE_OFFSET[1]) * 100)
+    )
     # The circle stays off the image border, so the contour is one closed ring.
     contours = marching_squares(circle.image, circle.iso)
     assert len(contours) == 1 and contours.closed.all()
@@ -140,11 +141,13 @@ def test_several_rings_and_open_chains():
     assert errors.max_vertex_distance == pytest.approx(distances.max())
     assert errors.mean_vertex_distance == pytest.approx(distances.mean())
     # Edges: 6 of the hexagon, 4 of the square, 1 of the chain (not 2).
-    midpoints = np.vstack([
-        (outer + np.roll(outer, -1, axis=0)) / 2,
-        (hole + np.roll(hole, -1, axis=0)) / 2,
-        chain.mean(axis=0, keepdims=True),
-    ])
+    midpoints = np.vstack(
+        [
+            (outer + np.roll(outer, -1, axis=0)) / 2,
+            (hole + np.roll(hole, -1, axis=0)) / 2,
+            chain.mean(axis=0, keepdims=True),
+        ]
+    )
     midpoint_distances = np.abs(np.hypot(*midpoints.T) - 1.0)
     assert errors.max_midpoint_distance == pytest.approx(midpoint_distances.max())
     assert errors.mean_midpoint_distance == pytest.approx(midpoint_distances.mean())

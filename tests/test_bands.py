@@ -28,7 +28,9 @@ SADDLE_RULES = ("separate", "join", "mean", "asymptotic")
 def contourpy_filled(image, lo, hi):
     """contourpy's filled band as (signed area, shapely geometry)."""
     generator = contourpy.contour_generator(
-        z=np.asarray(image, dtype=np.float64), fill_type="OuterOffset", name="serial",
+        z=np.asarray(image, dtype=np.float64),
+        fill_type="OuterOffset",
+        name="serial",
         corner_mask=False,
     )
     points, offsets = generator.filled(lo, hi)
@@ -188,8 +190,6 @@ def test_masked_and_tiny_images():
     data = np.ma.masked_array(np.full((6, 6), 1.5), mask=np.zeros((6, 6), bool))
     data.mask[2:4, 2:4] = True
     band = bands(data, 1.0, 2.0)
-    assert band.signed_areas().sum() == pytest.approx(
-        area_above(data, 1.0) - area_above(data, 2.0)
-    )
+    assert band.signed_areas().sum() == pytest.approx(area_above(data, 1.0) - area_above(data, 2.0))
     assert band.depth.tolist() == [0, 1]
     assert len(bands(np.ones((1, 5)), 0.0, 2.0)) == 0

@@ -104,8 +104,18 @@ def test_arrays_are_read_only(annulus):
 @pytest.mark.parametrize(
     "name",
     [
-        "vertices", "offsets", "closed", "vertex_pixels", "cases", "iso", "shape", "saddle",
-        "polygons", "new_attribute", "_vertices", "_cache",
+        "vertices",
+        "offsets",
+        "closed",
+        "vertex_pixels",
+        "cases",
+        "iso",
+        "shape",
+        "saddle",
+        "polygons",
+        "new_attribute",
+        "_vertices",
+        "_cache",
     ],
 )
 def test_attributes_cannot_be_set(annulus, name):
@@ -159,8 +169,14 @@ def test_constructor_freezes_copies_of_its_input():
     vertices = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
     offsets = np.array([0, 3])
     contours = Contours(
-        vertices, offsets, np.array([True]), np.zeros((3, 2), np.int64),
-        np.zeros((1, 1), np.uint8), 0.5, (2, 2), "mean",
+        vertices,
+        offsets,
+        np.array([True]),
+        np.zeros((3, 2), np.int64),
+        np.zeros((1, 1), np.uint8),
+        0.5,
+        (2, 2),
+        "mean",
     )
     vertices[0, 0] = 42.0  # the caller's array stays writable ...
     assert vertices.flags.writeable
@@ -181,8 +197,14 @@ def test_constructor_freezes_copies_of_its_input():
 def test_constructor_validates(offsets, closed, pixels, match):
     with pytest.raises(ValueError, match=match):
         Contours(
-            np.zeros((3, 2)), np.array(offsets), np.array(closed), np.zeros(pixels, np.int64),
-            np.zeros((1, 1), np.uint8), 0.5, (2, 2), "mean",
+            np.zeros((3, 2)),
+            np.array(offsets),
+            np.array(closed),
+            np.zeros(pixels, np.int64),
+            np.zeros((1, 1), np.uint8),
+            0.5,
+            (2, 2),
+            "mean",
         )
 
 

@@ -81,9 +81,7 @@ def skimage_closed_rings(image, iso, fully_connected):
 
 @pytest.mark.parametrize("quantile", QUANTILES)
 @pytest.mark.parametrize(("shape", "seed", "sigma"), FIELDS)
-@pytest.mark.parametrize(
-    ("fully_connected", "saddle"), [("low", "separate"), ("high", "join")]
-)
+@pytest.mark.parametrize(("fully_connected", "saddle"), [("low", "separate"), ("high", "join")])
 def test_interior_rings_equal_skimage_closed_contours(
     shape, seed, sigma, quantile, fully_connected, saddle
 ):

@@ -61,9 +61,7 @@ def images(draw, max_side=7):
         image = np.array(values, dtype=dtype)
         iso = draw(st.sampled_from(SMALL_INT_ISOS))
     elif kind == "float":
-        values = draw(
-            st.lists(st.floats(-10, 10, allow_nan=False), min_size=size, max_size=size)
-        )
+        values = draw(st.lists(st.floats(-10, 10, allow_nan=False), min_size=size, max_size=size))
         image = np.array(values, dtype=np.float64)
         iso = draw(st.one_of(st.floats(-10, 10), st.sampled_from(values)))
     elif kind == "nan":
