@@ -20,12 +20,26 @@ def run(*args, timeout=60):
     env = dict(os.environ, PYTHONIOENCODING="utf-8", MPLBACKEND="Agg")
     return subprocess.run(
         [sys.executable, "-m", "marching_squares", *args],
-        capture_output=True, text=True, timeout=timeout, cwd=ROOT, env=env,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        cwd=ROOT,
+        env=env,
     )
 
 
 def test_versions_agree():
     assert marching_squares.__version__ == importlib.metadata.version("marching-squares")
+
+
+def test_version_is_written_once():
+    """pyproject.toml takes the version from marching_squares.__version__."""
+    tomllib = pytest.importorskip("tomllib" if sys.version_info >= (3, 11) else "tomli")
+    pyproject = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
+    assert "version" not in pyproject["project"]
+    assert "version" in pyproject["project"]["dynamic"]
+    dynamic = pyproject["tool"]["setuptools"]["dynamic"]["version"]
+    assert dynamic == {"attr": "marching_squares.__version__"}
 
 
 def test_version():
@@ -43,6 +57,8 @@ def test_help(args):
     assert result.returncode == 0, result.stderr
     assert "usage: marching-squares" in result.stdout
     assert "--version" in result.stdout
+    for command in cli.SUBCOMMANDS:
+        assert command in result.stdout, f"--help does not list {command!r}"
 
 
 def test_unknown_option_fails_with_usage():

@@ -89,8 +89,13 @@ def test_structure_follows_the_style_guide(path):
         "".join(cell["source"]) for cell in notebook["cells"] if cell["cell_type"] == "markdown"
     )
     assert markdown.lstrip().startswith("# "), f"{path.name}: does not open with a title"
-    for heading in ("What you'll do", "What you'll learn", "What you'll need", "On your own",
-                    "Further reading"):
+    for heading in (
+        "What you'll do",
+        "What you'll learn",
+        "What you'll need",
+        "On your own",
+        "Further reading",
+    ):
         assert heading.lower() in markdown.lower(), f"{path.name}: no '{heading}' section"
     assert "%load solutions/" in "".join(
         "".join(cell["source"]) for cell in code_cells(notebook)

@@ -27,7 +27,9 @@ def run(*args):
     """Run the command in a fresh interpreter; returns (code, stdout, stderr)."""
     done = subprocess.run(
         [sys.executable, "-m", "marching_squares.trace", *map(str, args)],
-        capture_output=True, text=True, timeout=120,
+        capture_output=True,
+        text=True,
+        timeout=120,
     )
     return done.returncode, done.stdout, done.stderr
 
@@ -106,8 +108,21 @@ def test_image_modes_and_options(tmp_path, mode):
     source = tmp_path / f"drawing_{mode}.png"
     image.save(source)
     target = tmp_path / "out.json"
-    assert main([str(source), "-o", str(target), "--iso", "0.4", "--no-interpolate",
-                 "--saddle", "separate"]) == 0
+    assert (
+        main(
+            [
+                str(source),
+                "-o",
+                str(target),
+                "--iso",
+                "0.4",
+                "--no-interpolate",
+                "--saddle",
+                "separate",
+            ]
+        )
+        == 0
+    )
     geometry = shapely.geometry.shape(json.loads(target.read_text())["features"][0]["geometry"])
     pixels = np.asarray(Image.open(source), dtype=np.float64) / 255.0
     if mode == "L":
@@ -154,8 +169,13 @@ def test_errors(tmp_path, capsys, args, code, message):
     Image.fromarray(drawing()).save(png)
     garbage = tmp_path / "garbage.png"
     garbage.write_bytes(b"this is not a picture")
-    names = {"missing": tmp_path / "missing.png", "garbage": garbage, "png": png,
-             "out": tmp_path / "out", "nodir": tmp_path / "no" / "dir"}
+    names = {
+        "missing": tmp_path / "missing.png",
+        "garbage": garbage,
+        "png": png,
+        "out": tmp_path / "out",
+        "nodir": tmp_path / "no" / "dir",
+    }
     argv = [a.format(**names) for a in args]
     assert main(argv) == code
     captured = capsys.readouterr()
@@ -181,7 +201,9 @@ def test_wired_into_the_main_command(tmp_path):
     target = tmp_path / "out.svg"
     done = subprocess.run(
         [sys.executable, "-m", "marching_squares", "trace", str(source), "-o", str(target)],
-        capture_output=True, text=True, timeout=120,
+        capture_output=True,
+        text=True,
+        timeout=120,
     )
     assert done.returncode == 0, done.stderr
     ET.fromstring(target.read_text())
