@@ -29,28 +29,22 @@ pytest.importorskip("ipywidgets")
 
 from marching_squares import marching_squares  # noqa: E402
 from marching_squares.case_table import case_edges  # noqa: E402
-from marching_squares.shapes import bunny, worked_example  # noqa: E402
-from marching_squares.widgets import Experiment  # noqa: E402
-from marching_squares.widgets.case_table import (  # noqa: E402
-    CaseExplorer,
-    case_explorer,
-    case_number,
+from marching_squares.export import to_path  # noqa: E402
+from marching_squares.samples import bunny, worked_example  # noqa: E402
+from marching_squares.tutorial import ring_summary  # noqa: E402
+from marching_squares.viz import (  # noqa: E402
+    case_colors,
     cell_axes,
+    contour_segments,
     draw_side_edges,
     plot_case_table,
     side_midpoints,
-)
-from marching_squares.widgets.dual_grid import (  # noqa: E402
-    case_colors,
-    dual_grid_explorer,
     write_pixel_values,
 )
-from marching_squares.widgets.introduction import (  # noqa: E402
-    bunny_explorer,
-    contour_path,
-    contour_segments,
-    ring_summary,
-)
+from marching_squares.widgets import Experiment  # noqa: E402
+from marching_squares.widgets.case_table import CaseExplorer, case_explorer, case_number  # noqa: E402
+from marching_squares.widgets.dual_grid import dual_grid_explorer  # noqa: E402
+from marching_squares.widgets.introduction import bunny_explorer  # noqa: E402
 from marching_squares.widgets.threshold import threshold_explorer  # noqa: E402
 
 
@@ -140,7 +134,7 @@ def test_ring_summary_counts_holes_of_an_annulus():
 
 def test_contour_path_leaves_the_hole_empty():
     contours = marching_squares(annulus(), 0.5)
-    path = contour_path(contours)
+    path = to_path(contours)
     centre = 10.0
     points = np.array([[centre, centre], [centre + 6.0, centre], [0.5, 0.5]])
     # The path's pieces, under the non-zero rule Matplotlib fills with: the
@@ -176,7 +170,7 @@ def test_contour_segments_close_every_ring():
 
 def test_contour_path_of_nothing_is_empty():
     contours = marching_squares(np.zeros((4, 4)), 0.5)
-    assert len(contour_path(contours).vertices) == 0
+    assert len(to_path(contours).vertices) == 0
     assert contour_segments(contours) == []
 
 

@@ -18,29 +18,30 @@ from geometry import make_smooth_field  # noqa: E402
 
 from marching_squares import marching_squares  # noqa: E402
 from marching_squares.case_table import BOTTOM, LEFT, RIGHT, TOP  # noqa: E402
-from marching_squares.indexing import edge_pixels  # noqa: E402
-from marching_squares.shapes import WORKED_EXAMPLE_ISO, worked_example  # noqa: E402
-from marching_squares.widgets.gluing import (  # noqa: E402
-    gluing_stepper,
-    grid_edge_positions,
+from marching_squares.reference.edges import oriented_grid_edges  # noqa: E402
+from marching_squares.reference.interpolation import grid_edge_positions  # noqa: E402
+from marching_squares.reference.vertex_ids import (  # noqa: E402
+    edge_pixels,
+    pixel_pair_edge_id,
+    vertex_edge_ids,
+)
+from marching_squares.samples import (  # noqa: E402  # noqa: E402
+    BUMP_CENTRE,
+    WORKED_EXAMPLE_ISO,
+    bump_field,
+    bump_radius,
+    worked_example,
+)
+from marching_squares.tutorial import (  # noqa: E402
+    radial_errors,
     scan_trace,
     successor_trace,
     trace_rings,
 )
-from marching_squares.widgets.indexing import (  # noqa: E402
-    edge_id_explorer,
-    oriented_grid_edges,
-    pixel_pair_edge_id,
-    plot_edge_ids,
-    vertex_edge_ids,
-)
-from marching_squares.widgets.interpolation import (  # noqa: E402
-    BUMP_CENTRE,
-    bump_field,
-    bump_radius,
-    interpolation_explorer,
-    radial_errors,
-)
+from marching_squares.viz import plot_edge_ids  # noqa: E402
+from marching_squares.widgets.gluing import gluing_stepper  # noqa: E402
+from marching_squares.widgets.indexing import edge_id_explorer  # noqa: E402
+from marching_squares.widgets.interpolation import interpolation_explorer  # noqa: E402
 
 # -- oracles -------------------------------------------------------------------
 
@@ -216,8 +217,7 @@ def test_edge_id_explorer_every_cell_side():
         for col in range(width - 1):
             d = row * width + col  # corner pixels of the cell, flat
             corners = {"A": d + width, "B": d + width + 1, "C": d + 1, "D": d}
-            sides = {BOTTOM: ("A", "B"), RIGHT: ("C", "B"), TOP: ("D", "C"),
-                     LEFT: ("D", "A")}
+            sides = {BOTTOM: ("A", "B"), RIGHT: ("C", "B"), TOP: ("D", "C"), LEFT: ("D", "A")}
             for side, (p, q) in sides.items():
                 result = explorer.compute(row=row, col=col, side=side)
                 pair = tuple(sorted((corners[p], corners[q])))
@@ -271,15 +271,19 @@ def test_bump_field_level_set_is_the_circle():
     iso = 0.37
     radius = bump_radius(iso, width)
     angles = np.linspace(0, 2 * np.pi, 7)
-    points = np.column_stack([BUMP_CENTRE[0] + radius * np.cos(angles),
-                              BUMP_CENTRE[1] + radius * np.sin(angles)])
-    values = np.exp(-((points[:, 0] - BUMP_CENTRE[0]) ** 2
-                      + (points[:, 1] - BUMP_CENTRE[1]) ** 2) / (2 * width**2))
+    points = np.column_stack(
+        [BUMP_CENTRE[0] + radius * np.cos(angles), BUMP_CENTRE[1] + radius * np.sin(angles)]
+    )
+    values = np.exp(
+        -((points[:, 0] - BUMP_CENTRE[0]) ** 2 + (points[:, 1] - BUMP_CENTRE[1]) ** 2)
+        / (2 * width**2)
+    )
     assert values == pytest.approx(iso)
     field = bump_field(11, width=width)
     x = np.linspace(0, 1, 11)
     assert field[3, 8] == pytest.approx(
-        np.exp(-((x[8] - BUMP_CENTRE[0]) ** 2 + (x[3] - BUMP_CENTRE[1]) ** 2) / (2 * width**2)))
+        np.exp(-((x[8] - BUMP_CENTRE[0]) ** 2 + (x[3] - BUMP_CENTRE[1]) ** 2) / (2 * width**2))
+    )
 
 
 @pytest.mark.parametrize("bad", [0.0, 1.0, -0.5, 2.0])
@@ -373,8 +377,11 @@ def test_traces_follow_open_chains():
     library = marching_squares(field, 0.0, pad=False)
     assert not library.closed.all()
     ids, offsets = vertex_edge_ids(library), library.offsets
-    expected = sorted(tuple(ids[offsets[k]:offsets[k + 1]].tolist())
-                      for k in range(len(library)) if not library.closed[k])
+    expected = sorted(
+        tuple(ids[offsets[k] : offsets[k + 1]].tolist())
+        for k in range(len(library))
+        if not library.closed[k]
+    )
     for trace in (scan_trace, successor_trace):
         rings = trace_rings(trace(tails, heads))
         chains = []
@@ -430,7 +437,8 @@ def test_gluing_stepper_steps_and_redraws():
     rings = stepper.result.rings
     assert len(rings) == 1 and sorted(rings[0]) == list(range(n))
     assert rings_as_vertex_cycles(stepper.tails, rings) == library_rings(
-        marching_squares(worked_example(), WORKED_EXAMPLE_ISO))
+        marching_squares(worked_example(), WORKED_EXAMPLE_ISO)
+    )
     scan_examined = stepper.result.examined
     stepper.controls["method"].value = "successor"
     assert stepper.updates == updates + 3
@@ -460,9 +468,9 @@ def test_scan_trace_replays_the_blog_order_by_hand():
     steps = [(s.edge, s.ring, s.where, s.examined) for s in scan_trace(tails, heads)]
     assert steps == [
         (4, 0, "start", 0),
-        (0, 0, "append", 1),    # 0 -> 1 continues the head 0, found first
-        (1, 0, "append", 2),    # 1 -> 2 found second; head 2 is the tail: closed
-        (3, 1, "start", 2),     # next chain: the last remaining edge, 4 -> 3
+        (0, 0, "append", 1),  # 0 -> 1 continues the head 0, found first
+        (1, 0, "append", 2),  # 1 -> 2 found second; head 2 is the tail: closed
+        (3, 1, "start", 2),  # next chain: the last remaining edge, 4 -> 3
         (2, 1, "append", 3),
     ]
 
@@ -470,7 +478,7 @@ def test_scan_trace_replays_the_blog_order_by_hand():
 def test_plot_edge_profile_marks_the_crossing():
     from matplotlib.figure import Figure
 
-    from marching_squares.widgets.interpolation import plot_edge_profile
+    from marching_squares.viz import plot_edge_profile
 
     ax = Figure().add_subplot()
     assert plot_edge_profile(ax, 2.0, 1.0, 1.75) == pytest.approx(0.25)
@@ -484,7 +492,7 @@ def test_plot_edge_profile_marks_the_crossing():
 def test_plot_power_laws_reference_lines_start_at_their_anchor():
     from matplotlib.figure import Figure
 
-    from marching_squares.widgets.interpolation import plot_power_laws
+    from marching_squares.viz import plot_power_laws
 
     ax = Figure().add_subplot()
     series = {"a": [1.0, 4.0, 16.0], "b": [10.0, 20.0, 40.0]}

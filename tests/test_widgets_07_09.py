@@ -29,23 +29,20 @@ pytest.importorskip("ipywidgets")
 from marching_squares import marching_squares  # noqa: E402
 from marching_squares.metaballs import DEFAULT_ISO, Metaballs  # noqa: E402
 from marching_squares.saddles import SADDLE_RULES  # noqa: E402
-from marching_squares.shapes import BORDER_SHAPES_ISO, border_shapes  # noqa: E402
-from marching_squares.widgets import Experiment  # noqa: E402
-from marching_squares.widgets.metaballs import (  # noqa: E402
-    animate_metaballs,
-    count_blobs,
-    metaball_explorer,
-)
-from marching_squares.widgets.padding import (  # noqa: E402
+from marching_squares.samples import BORDER_SHAPES_ISO, border_shapes  # noqa: E402
+from marching_squares.tutorial import (
     border_points,
     contourpy_filled_area,
-    padding_explorer,
+    count_blobs,
 )
+from marching_squares.viz import plot_rule_comparison  # noqa: E402
+from marching_squares.widgets import Experiment  # noqa: E402
+from marching_squares.widgets.metaballs import animate_metaballs, metaball_explorer  # noqa: E402
+from marching_squares.widgets.padding import padding_explorer  # noqa: E402
 from marching_squares.widgets.saddles import (  # noqa: E402
     bilinear_patch,
     bilinear_saddle,
     cell_image,
-    plot_rule_comparison,
     saddle_explorer,
 )
 

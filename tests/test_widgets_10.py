@@ -31,21 +31,19 @@ shapely = pytest.importorskip("shapely")
 contourpy = pytest.importorskip("contourpy")
 
 from marching_squares import bands, marching_squares  # noqa: E402
-from marching_squares.plotting import SHAPE_COLORS  # noqa: E402
-from marching_squares.shapes import gallery_drawing  # noqa: E402
-from marching_squares.widgets import Experiment  # noqa: E402
-from marching_squares.widgets.holes import (  # noqa: E402
+from marching_squares.samples import gallery_drawing  # noqa: E402
+from marching_squares.tutorial import nesting_summary, shape_levels, tree_layout  # noqa: E402
+from marching_squares.viz import (  # noqa: E402
     DEPTH_COLORS,
+    SHAPE_COLORS,
     fill_bands,
     fill_shapes,
     label_rings,
-    nesting_explorer,
-    nesting_summary,
     paint_rings,
     plot_ring_tree,
-    shape_levels,
-    tree_layout,
 )
+from marching_squares.widgets import Experiment  # noqa: E402
+from marching_squares.widgets.holes import nesting_explorer  # noqa: E402
 
 FOUR = np.array([[0, 1, 0], [1, 1, 1], [0, 1, 0]])
 EIGHT = np.ones((3, 3), dtype=int)
@@ -215,7 +213,8 @@ def test_fill_bands_areas_match_contourpy():
         drawn = sum(shoelace(p[:-1]) for p in patch.get_path().to_polygons())
         points, offsets = generator.filled(low, high)
         oracle = sum(
-            shoelace(p[a:b - 1]) for p, o in zip(points, offsets, strict=True)
+            shoelace(p[a : b - 1])
+            for p, o in zip(points, offsets, strict=True)
             for a, b in zip(o[:-1], o[1:], strict=True)
         )
         assert drawn == pytest.approx(oracle, abs=1e-8)

@@ -27,18 +27,15 @@ from matplotlib.figure import Figure  # noqa: E402
 from marching_squares import marching_squares  # noqa: E402
 from marching_squares.accuracy import circle_errors, sampled_circle  # noqa: E402
 from marching_squares.pipeline import traced_marching_squares  # noqa: E402
-from marching_squares.widgets.performance import (  # noqa: E402
+from marching_squares.tutorial import (  # noqa: E402
     STEP_NAMES,
-    AccuracyExplorer,
-    accuracy_explorer,
     benchmark_table,
     median_time,
-    plot_convergence,
-    plot_scaling,
-    plot_step_times,
     step_times,
     time_tools,
 )
+from marching_squares.viz import plot_convergence, plot_scaling, plot_step_times  # noqa: E402
+from marching_squares.widgets.performance import AccuracyExplorer, accuracy_explorer  # noqa: E402
 
 RESULTS = Path(__file__).resolve().parent.parent / "benchmarks" / "results"
 
@@ -220,8 +217,9 @@ def test_plot_step_times_bars_are_the_times():
 def test_plot_convergence_draws_absolute_values_and_references():
     ax = Figure().add_subplot()
     sizes = np.array([10.0, 20.0, 40.0])
-    lines = plot_convergence(ax, sizes, {"a": [0.1, -0.05, 0.02], "b": [1.0, 0.5, 0.25]},
-                             orders={2: "a", 1: "b"})
+    lines = plot_convergence(
+        ax, sizes, {"a": [0.1, -0.05, 0.02], "b": [1.0, 0.5, 0.25]}, orders={2: "a", 1: "b"}
+    )
     assert [line.get_label() for line in lines] == ["a", "b"]
     assert np.allclose(lines[0].get_ydata(), [0.1, 0.05, 0.02])
     hollow = [line for line in ax.get_lines() if line.get_markerfacecolor() == "white"]
@@ -251,8 +249,9 @@ def test_accuracy_explorer_computes_what_the_library_gives():
     # The precomputed curves are the same measurement, relative to the radius.
     n = 20
     circle = sampled_circle(n)
-    errors = circle_errors(marching_squares(circle.image, 0.0, interpolate=False),
-                           circle.centre, circle.radius)
+    errors = circle_errors(
+        marching_squares(circle.image, 0.0, interpolate=False), circle.centre, circle.radius
+    )
     curve = explorer.curves[False][list(explorer.sizes).index(n)]
     assert curve == pytest.approx(errors.max_vertex_distance / circle.radius)
 

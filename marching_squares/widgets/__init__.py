@@ -2,7 +2,10 @@
 
 Every experiment is built the same way (see :class:`Experiment`): ipywidgets
 *controls* feed a pure *computation* (a library function, testable without a
-notebook), whose result is *drawn* by updating matplotlib artists in place.
+notebook), whose result is *drawn* through :mod:`marching_squares.viz`.  The
+widget modules hold controls, layout and calls only: the sample images come
+from :mod:`marching_squares.samples`, the measurements and traces from
+:mod:`marching_squares.tutorial`, the drawings from :mod:`marching_squares.viz`.
 The notebooks only call the constructors in the submodules, one per notebook
 topic.
 
@@ -10,6 +13,12 @@ ipywidgets is an optional dependency (the ``notebooks`` extra); importing
 this package without it raises an ImportError that says what to install.
 """
 
-from ._base import Experiment
+from .._optional import import_optional
+
+import_optional(
+    "ipywidgets", extra="notebooks", purpose="marching_squares.widgets (the experiments)"
+)
+
+from ._base import Experiment  # noqa: E402
 
 __all__ = ["Experiment"]

@@ -2,14 +2,15 @@
 
 from __future__ import annotations
 
-try:
-    import ipywidgets
-except ImportError as exc:  # pragma: no cover - depends on the environment
-    raise ImportError(
-        "the tutorial's widgets need ipywidgets: pip install 'marching-squares[notebooks]'"
-    ) from exc
+import numpy as np
 
-__all__ = ["Experiment"]
+from .._optional import import_optional
+
+ipywidgets = import_optional(
+    "ipywidgets", extra="notebooks", purpose="marching_squares.widgets (the experiments)"
+)
+
+__all__ = ["Experiment", "iso_slider"]
 
 
 class Experiment:
@@ -97,3 +98,34 @@ class Experiment:
         from IPython.display import display
 
         display(self.layout())
+
+
+def iso_slider(image, start, *, description="iso"):
+    """An iso FloatSlider over the finite range of `image`, starting at `start`.
+
+    The step is a power of ten, about a hundredth of the range; `start` is
+    clipped into the range, and a constant image gets the range [v, v + 1].
+
+    Parameters
+    ----------
+    image : ndarray
+    start : float
+    description : str, optional
+
+    Returns
+    -------
+    ipywidgets.FloatSlider
+    """
+    finite = image[np.isfinite(image)]
+    low, high = (float(finite.min()), float(finite.max())) if finite.size else (0.0, 1.0)
+    if high <= low:
+        high = low + 1.0
+    return ipywidgets.FloatSlider(
+        value=float(np.clip(start, low, high)),
+        min=low,
+        max=high,
+        step=float(10.0 ** np.floor(np.log10((high - low) / 100.0))),
+        description=description,
+        readout_format=".2f",
+        continuous_update=False,
+    )

@@ -15,26 +15,20 @@ from dataclasses import dataclass
 import ipywidgets
 import numpy as np
 
-from .. import plotting
+from .. import marching_squares, viz
 from ..case_table import SADDLE_CASES
 from ..contours import Contours
-from ..dual_grid import cell_cases
-from ..pipeline import marching_squares
-from ..shapes import WORKED_EXAMPLE_ISO, worked_example
-from ..threshold import threshold
+from ..reference.cells import cell_cases
+from ..reference.threshold import threshold
+from ..samples import WORKED_EXAMPLE_ISO, worked_example
+from ..tutorial import plural
 from ._base import Experiment
-from .introduction import _count, contour_segments
 
 __all__ = [
     "DualGridResult",
     "DualGridExplorer",
     "dual_grid_explorer",
-    "case_colors",
-    "write_pixel_values",
 ]
-
-#: Colour of the case numbers 0 and 15, the cells the contour does not cross.
-UNCROSSED_COLOR = "0.55"
 
 
 @dataclass(frozen=True)
@@ -71,77 +65,13 @@ class DualGridResult:
         return int(np.count_nonzero(np.isin(self.cases, SADDLE_CASES)))
 
 
-def case_colors(cases) -> list[str]:
-    """Text colour of each case number: grey for 0 and 15, red for saddles.
-
-    Parameters
-    ----------
-    cases : array_like of int
-
-    Returns
-    -------
-    list of str
-        One Matplotlib colour per entry, in ``ravel`` order.
-
-    Examples
-    --------
-    >>> case_colors([[0, 5, 9]])
-    ['0.55', '#d62728', 'black']
-    """
-    colours = []
-    for case in np.ravel(cases):
-        case = int(case)
-        if case in (0, 15):
-            colours.append(UNCROSSED_COLOR)
-        elif case in SADDLE_CASES:
-            colours.append(plotting.HIGHLIGHT_COLOR)
-        else:
-            colours.append("black")
-    return colours
-
-
-def write_pixel_values(ax, image, *, fmt="{:.1f}", fontsize=7, color="0.3", zorder=5):
-    """Write every pixel's value in small type above-left of its centre.
-
-    Unlike ``plotting.plot_field(..., values=True)``, which writes on the
-    centre itself, this leaves the centre free for a mask dot.
-
-    Parameters
-    ----------
-    ax : matplotlib.axes.Axes
-    image : array_like, shape (H, W)
-    fmt : str, optional
-    fontsize : float, optional
-    color : color, optional
-    zorder : float, optional
-
-    Returns
-    -------
-    list of matplotlib.text.Text
-
-    Examples
-    --------
-    >>> import matplotlib.figure
-    >>> ax = matplotlib.figure.Figure().add_subplot()
-    >>> [t.get_text() for t in write_pixel_values(ax, [[1.0, 2.5]])]
-    ['1.0', '2.5']
-    """
-    texts = []
-    for (r, c), value in np.ndenumerate(np.asarray(image, dtype=float)):
-        texts.append(
-            ax.text(c - 0.12, r - 0.2, fmt.format(value), ha="right", va="bottom",
-                    fontsize=fontsize, color=color, zorder=zorder)
-        )
-    return texts
-
-
 class DualGridExplorer(Experiment):
     """Re-threshold a small image and read off the case of every cell.
 
     Parameters
     ----------
     image : ndarray, shape (H, W), optional
-        Default :func:`marching_squares.shapes.worked_example` (6 x 7,
+        Default :func:`marching_squares.samples.worked_example` (6 x 7,
         values 1 to 3).  Keep it small: every value and case is written.
     iso : float, optional
         Starting iso value; default 1.5.
@@ -182,21 +112,21 @@ class DualGridExplorer(Experiment):
             figsize=(max(scale * (width + 0.5), 5.5), scale * (height + 0.5) + 0.4),
             layout="constrained",
         )
-        plotting.image_axes(ax, self.image.shape, margin=0.55)
+        viz.image_axes(ax, self.image.shape, margin=0.55)
         # A pale field, so that the dots and the numbers on it stay readable.
-        plotting.plot_field(ax, self.image, cmap="YlOrBr", vmin=low, vmax=high + 2 * (high - low))
-        write_pixel_values(ax, self.image)
-        plotting.plot_dual_grid(ax, self.image.shape)
+        viz.plot_field(ax, self.image, cmap="YlOrBr", vmin=low, vmax=high + 2 * (high - low))
+        viz.write_pixel_values(ax, self.image)
+        viz.plot_dual_grid(ax, self.image.shape)
         rows, cols = np.divmod(np.arange(height * width), width)
-        self.dots = ax.scatter(cols, rows, s=45, c="white", edgecolors="black",
-                               linewidths=1.0, zorder=4)
-        self.case_texts = plotting.plot_cell_cases(
+        self.dots = ax.scatter(
+            cols, rows, s=45, c="white", edgecolors="black", linewidths=1.0, zorder=4
+        )
+        self.case_texts = viz.plot_cell_cases(
             ax, np.zeros((height - 1, width - 1), dtype=np.uint8), fontsize=10, fontweight="bold"
         )
         from matplotlib.collections import LineCollection
 
-        self.contour_lines = LineCollection([], colors=plotting.INSIDE_COLOR, linewidths=2.5,
-                                            zorder=3)
+        self.contour_lines = LineCollection([], colors=viz.INSIDE_COLOR, linewidths=2.5, zorder=3)
         ax.add_collection(self.contour_lines, autolim=False)
         self.caption = ax.set_title("", fontsize=9)
         self.ax = ax
@@ -218,16 +148,16 @@ class DualGridExplorer(Experiment):
         fill = np.where(result.inside.ravel(), 0.0, 1.0)
         self.dots.set_facecolors(np.column_stack([fill, fill, fill, np.ones_like(fill)]))
         for text, case, colour in zip(
-            self.case_texts, result.cases.ravel(), case_colors(result.cases), strict=True
+            self.case_texts, result.cases.ravel(), viz.case_colors(result.cases), strict=True
         ):
             text.set_text(str(int(case)))
             text.set_color(colour)
-        self.contour_lines.set_segments(contour_segments(result.contours))
+        self.contour_lines.set_segments(viz.contour_segments(result.contours))
         self.contour_lines.set_visible(result.show_contour)
         self.caption.set_text(
             f"iso = {result.iso:.2f}:  {int(result.inside.sum())} inside pixels (black),\n"
-            f"{_count(result.crossed, 'cell')} crossed by the contour, "
-            f"{_count(result.saddles, 'saddle')} (red)"
+            f"{plural(result.crossed, 'cell')} crossed by the contour, "
+            f"{plural(result.saddles, 'saddle')} (red)"
         )
 
 

@@ -6,17 +6,9 @@ grid edges with a closed formula; the experiment here lets the reader pick a
 cell and one of its sides and see which grid edge that is, its id, its two
 pixels and the neighbouring cell that computes the same id.
 
-The module also holds small helpers that notebooks 04 and 06 share:
-
-=============================  ===================================================
-function                       does
-=============================  ===================================================
-:func:`pixel_pair_edge_id`     grid edge id of two neighbouring pixels
-:func:`vertex_edge_ids`        grid edge id of every vertex of a Contours
-:func:`oriented_grid_edges`    every oriented edge of every cell, as grid edge ids
-:func:`plot_edge_ids`          write each grid edge's id at its middle
-:func:`edge_id_explorer`       the experiment (cell and side -> grid edge)
-=============================  ===================================================
+The helpers it uses live in the library: vertex ids in
+:mod:`marching_squares.reference.vertex_ids`, the drawing in
+:mod:`marching_squares.viz` (:func:`~marching_squares.viz.plot_edge_ids`).
 """
 
 from __future__ import annotations
@@ -28,202 +20,19 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
-from .. import plotting as msp
-from ..case_table import BOTTOM, LEFT, RIGHT, SIDE_NAMES, TOP, segment_tables
-from ..dual_grid import cell_cases
-from ..indexing import cell_side_edge, edge_count, edge_pixels
-from ..pipeline import marching_squares
-from ..saddles import resolve_saddles
-from ..shapes import WORKED_EXAMPLE_ISO, worked_example
-from ..threshold import threshold
+from .. import marching_squares
+from .. import viz as msp
+from ..case_table import BOTTOM, LEFT, RIGHT, SIDE_NAMES, TOP
+from ..reference.threshold import threshold
+from ..reference.vertex_ids import cell_side_edge, edge_pixels, vertex_edge_ids
+from ..samples import WORKED_EXAMPLE_ISO, worked_example
 from ._base import Experiment
 
 __all__ = [
-    "pixel_pair_edge_id",
-    "vertex_edge_ids",
-    "oriented_grid_edges",
-    "plot_edge_ids",
     "EdgeIdResult",
     "EdgeIdExplorer",
     "edge_id_explorer",
 ]
-
-_FROM_SIDE, _TO_SIDE = segment_tables()
-
-
-# -- helpers -----------------------------------------------------------------
-
-
-def pixel_pair_edge_id(first, second, shape) -> np.ndarray:
-    """Grid edge id of the segment between two neighbouring pixels.
-
-    Parameters
-    ----------
-    first, second : array_like of int
-        Flat pixel indices ``row * W + column``, in either order.
-    shape : (int, int)
-        Shape (H, W) of the pixel grid.
-
-    Returns
-    -------
-    ndarray of int64
-        The ids of :func:`marching_squares.indexing.horizontal_edge_id` and
-        :func:`~marching_squares.indexing.vertical_edge_id`.
-
-    Raises
-    ------
-    ValueError
-        If a pair is not two horizontally or vertically neighbouring pixels
-        of the grid.
-
-    Examples
-    --------
-    >>> pixel_pair_edge_id([8, 1], [7, 8], (6, 7))     # (1, 0)-(1, 1) and (0, 1)-(1, 1)
-    array([ 6, 37])
-    """
-    height, width = (int(n) for n in shape)
-    low = np.minimum(first, second).astype(np.int64)
-    high = np.maximum(first, second).astype(np.int64)
-    row, col = np.divmod(low, width)
-    horizontal = (high - low == 1) & (col < width - 1)
-    vertical = high - low == width
-    bad = ~(horizontal | vertical) | (low < 0) | (high >= height * width)
-    if np.any(bad):
-        k = int(np.flatnonzero(np.ravel(bad))[0])
-        raise ValueError(
-            f"pixels {np.ravel(low)[k]} and {np.ravel(high)[k]} are not neighbours "
-            f"in a grid of shape {(height, width)}"
-        )
-    return np.where(
-        horizontal,
-        row * (width - 1) + col,
-        height * (width - 1) + row * width + col,
-    ).astype(np.int64)
-
-
-def vertex_edge_ids(contours) -> np.ndarray:
-    """Grid edge id of every vertex of a :class:`~marching_squares.Contours`.
-
-    Uses :attr:`~marching_squares.Contours.vertex_pixels`.  A vertex that
-    lies on a pixel centre because it closes a ring along the image border
-    (both of its pixels are the same pixel) lies on no grid edge and gets -1.
-
-    Parameters
-    ----------
-    contours : Contours
-
-    Returns
-    -------
-    ndarray of int64, shape (N,)
-
-    Examples
-    --------
-    >>> from marching_squares import marching_squares
-    >>> from marching_squares.shapes import worked_example
-    >>> vertex_edge_ids(marching_squares(worked_example(), 1.5))[:3].tolist()
-    [6, 37, 38]
-    """
-    pixels = np.asarray(contours.vertex_pixels, dtype=np.int64).reshape(-1, 2)
-    ids = np.full(len(pixels), -1, dtype=np.int64)
-    real = pixels[:, 0] != pixels[:, 1]
-    ids[real] = pixel_pair_edge_id(pixels[real, 0], pixels[real, 1], contours.shape)
-    return ids
-
-
-def oriented_grid_edges(image, iso, *, saddle="mean"):
-    """Every oriented edge of every cell, named by the grid edges it joins.
-
-    This is step 3 of the method with the closed-form vertex ids of
-    :mod:`marching_squares.indexing`: each crossed cell contributes the
-    edges of its case (two for a saddle cell, decided by `saddle` as in
-    :func:`marching_squares.marching_squares`), and each edge is the pair
-    (grid edge it starts on, grid edge it ends on).  The image is *not*
-    padded, so rings that reach the image border are open chains.
-
-    Parameters
-    ----------
-    image : array_like of float, shape (H, W)
-    iso : float
-    saddle : {"mean", "separate", "join", "asymptotic"}, optional
-
-    Returns
-    -------
-    tails, heads : ndarray of int64, shape (E,)
-        Grid edge ids of each edge's start and end, in cell order (row by
-        row, left to right; a saddle cell's two edges one after the other).
-
-    Examples
-    --------
-    >>> tails, heads = oriented_grid_edges([[0, 0, 0], [0, 1, 0], [0, 0, 0]], 0.5)
-    >>> tails.tolist(), heads.tolist()
-    ([2, 7, 10, 3], [7, 3, 2, 10])
-    """
-    values = np.asarray(image, dtype=np.float64)
-    inside = threshold(values, iso)
-    cases = cell_cases(inside)
-    rows, cols = np.nonzero((cases != 0) & (cases != 15))
-    kase = cases[rows, cols]
-    joined = np.zeros(kase.size, dtype=np.intp)
-    saddle_at = np.flatnonzero((kase == 5) | (kase == 10))
-    if saddle_at.size:
-        r, c = rows[saddle_at], cols[saddle_at]
-        corners = (values[r + 1, c], values[r + 1, c + 1], values[r, c + 1], values[r, c])
-        joined[saddle_at] = resolve_saddles(kase[saddle_at], *corners, iso, saddle)
-    # Slot 0 of every crossed cell, slot 1 of the saddle cells, in cell order.
-    cell = np.concatenate([np.arange(kase.size), saddle_at])
-    slot = np.concatenate([np.zeros(kase.size, np.intp), np.ones(saddle_at.size, np.intp)])
-    order = np.lexsort((slot, cell))
-    cell, slot = cell[order], slot[order]
-    from_side = _FROM_SIDE[kase[cell], joined[cell], slot]
-    to_side = _TO_SIDE[kase[cell], joined[cell], slot]
-    shape = values.shape
-    tails = cell_side_edge(rows[cell], cols[cell], from_side, shape)
-    heads = cell_side_edge(rows[cell], cols[cell], to_side, shape)
-    return tails.astype(np.int64), heads.astype(np.int64)
-
-
-# -- drawing -----------------------------------------------------------------
-
-
-def plot_edge_ids(ax, shape, *, which=None, fontsize=7.0, color="0.25", **kwargs):
-    """Write the id of every grid edge at its middle.
-
-    Parameters
-    ----------
-    ax : matplotlib.axes.Axes
-        Axes in the pixel-centre frame (see
-        :func:`marching_squares.plotting.image_axes`).
-    shape : (int, int)
-        Shape (H, W) of the pixel grid.
-    which : array_like of int, optional
-        Ids to write; default all ``edge_count(shape)`` of them.
-    fontsize : float, optional
-    color : color, optional
-    **kwargs
-        Passed to :meth:`~matplotlib.axes.Axes.text`.
-
-    Returns
-    -------
-    list of matplotlib.text.Text
-
-    Examples
-    --------
-    >>> ax = Figure().add_subplot()
-    >>> len(plot_edge_ids(ax, (3, 4)))
-    17
-    """
-    ids = np.arange(edge_count(shape)) if which is None else np.asarray(which, dtype=np.int64)
-    (r0, c0), (r1, c1) = edge_pixels(ids, shape)
-    kwargs.setdefault("ha", "center")
-    kwargs.setdefault("va", "center")
-    kwargs.setdefault("zorder", 5)
-    box = dict(boxstyle="round,pad=0.1", facecolor="white", edgecolor="none", alpha=0.8)
-    kwargs.setdefault("bbox", box)
-    texts = []
-    for k, x, y in zip(ids.tolist(), (c0 + c1) / 2.0, (r0 + r1) / 2.0, strict=True):
-        texts.append(ax.text(x, y, str(k), fontsize=fontsize, color=color, **kwargs))
-    return texts
-
 
 # -- the experiment ----------------------------------------------------------
 
@@ -256,9 +65,9 @@ class EdgeIdExplorer(Experiment):
     Parameters
     ----------
     image : array_like, shape (H, W), optional
-        Default :func:`marching_squares.shapes.worked_example`.
+        Default :func:`marching_squares.samples.worked_example`.
     iso : float, optional
-        Default :data:`~marching_squares.shapes.WORKED_EXAMPLE_ISO`.
+        Default :data:`~marching_squares.samples.WORKED_EXAMPLE_ISO`.
     row, col, side : int, optional
         The cell and side selected first.
     """
@@ -302,30 +111,78 @@ class EdgeIdExplorer(Experiment):
         text_ax.set_axis_off()
         msp.image_axes(ax, shape, margin=0.6)
         msp.plot_dual_grid(ax, shape, color="0.75")
-        msp.plot_contours(ax, self.contours, alpha=0.25, edgecolor=msp.INSIDE_COLOR,
-                          linewidth=1.5, vertices=True, vertex_size=14,
-                          vertex_color="#1f3f6e")
+        msp.plot_contours(
+            ax,
+            self.contours,
+            alpha=0.25,
+            edgecolor=msp.INSIDE_COLOR,
+            linewidth=1.5,
+            vertices=True,
+            vertex_size=14,
+            vertex_color="#1f3f6e",
+        )
         msp.plot_mask(ax, self.inside, size=40, inside_color="0.45", edgecolor="0.45")
-        msp.plot_pixel_indices(ax, shape, fontsize=7, offset=(-0.1, -0.12), ha="right",
-                               va="bottom")
-        self._cell = Rectangle((0, 0), 1, 1, facecolor="#fdd49e", edgecolor="#e6550d",
-                               linewidth=2.0, alpha=0.6, zorder=0.8)
-        self._other = Rectangle((0, 0), 1, 1, facecolor="#c7e9c0", edgecolor="#31a354",
-                                linewidth=2.0, linestyle="--", alpha=0.6, zorder=0.8)
+        msp.plot_pixel_indices(ax, shape, fontsize=7, offset=(-0.1, -0.12), ha="right", va="bottom")
+        self._cell = Rectangle(
+            (0, 0),
+            1,
+            1,
+            facecolor="#fdd49e",
+            edgecolor="#e6550d",
+            linewidth=2.0,
+            alpha=0.6,
+            zorder=0.8,
+        )
+        self._other = Rectangle(
+            (0, 0),
+            1,
+            1,
+            facecolor="#c7e9c0",
+            edgecolor="#31a354",
+            linewidth=2.0,
+            linestyle="--",
+            alpha=0.6,
+            zorder=0.8,
+        )
         ax.add_patch(self._cell)
         ax.add_patch(self._other)
-        (self._edge,) = ax.plot([], [], color=msp.HIGHLIGHT_COLOR, linewidth=4.0,
-                                solid_capstyle="round", zorder=3.5)
-        self._ends = ax.scatter([], [], s=110, facecolors="none",
-                                edgecolors=msp.HIGHLIGHT_COLOR, linewidths=2.0, zorder=4)
-        self._vertex = ax.scatter([], [], s=70, marker="s", color=msp.HIGHLIGHT_COLOR,
-                                  edgecolors="black", zorder=4.5)
-        self._id_label = ax.text(0, 0, "", fontsize=10, fontweight="bold", ha="center",
-                                 va="center", color="white", zorder=6,
-                                 bbox=dict(boxstyle="round,pad=0.2",
-                                           facecolor=msp.HIGHLIGHT_COLOR, edgecolor="none"))
-        self._text = text_ax.text(0.0, 1.0, "", family="monospace", fontsize=9.5,
-                                  ha="left", va="top", transform=text_ax.transAxes)
+        (self._edge,) = ax.plot(
+            [], [], color=msp.HIGHLIGHT_COLOR, linewidth=4.0, solid_capstyle="round", zorder=3.5
+        )
+        self._ends = ax.scatter(
+            [],
+            [],
+            s=110,
+            facecolors="none",
+            edgecolors=msp.HIGHLIGHT_COLOR,
+            linewidths=2.0,
+            zorder=4,
+        )
+        self._vertex = ax.scatter(
+            [], [], s=70, marker="s", color=msp.HIGHLIGHT_COLOR, edgecolors="black", zorder=4.5
+        )
+        self._id_label = ax.text(
+            0,
+            0,
+            "",
+            fontsize=10,
+            fontweight="bold",
+            ha="center",
+            va="center",
+            color="white",
+            zorder=6,
+            bbox=dict(boxstyle="round,pad=0.2", facecolor=msp.HIGHLIGHT_COLOR, edgecolor="none"),
+        )
+        self._text = text_ax.text(
+            0.0,
+            1.0,
+            "",
+            family="monospace",
+            fontsize=9.5,
+            ha="left",
+            va="top",
+            transform=text_ax.transAxes,
+        )
         self.axes = ax
         return fig
 
@@ -375,16 +232,26 @@ class EdgeIdExplorer(Experiment):
             lines.append(f"  same formula -> id {other_edge}")
         lines.append("")
         if vertex is None:
-            lines.append("not crossed: both pixels are " + ("inside" if self.inside[r0, c0]
-                                                            else "outside"))
+            lines.append(
+                "not crossed: both pixels are " + ("inside" if self.inside[r0, c0] else "outside")
+            )
         else:
             lines.append(f"crossed: library vertex {vertex}")
             lines.append(f"  at (x, y) = ({position[0]:.2f}, {position[1]:.2f})")
         return EdgeIdResult(
-            cell=(row, col), side=side, edge_id=edge, horizontal=bool(horizontal),
-            pixels=((r0, c0), (r1, c1)), flat_pixels=flat, neighbour=other,
-            neighbour_side=other_side, neighbour_edge_id=other_edge, crossed=crossed,
-            vertex=vertex, position=position, text="\n".join(lines),
+            cell=(row, col),
+            side=side,
+            edge_id=edge,
+            horizontal=bool(horizontal),
+            pixels=((r0, c0), (r1, c1)),
+            flat_pixels=flat,
+            neighbour=other,
+            neighbour_side=other_side,
+            neighbour_edge_id=other_edge,
+            crossed=crossed,
+            vertex=vertex,
+            position=position,
+            text="\n".join(lines),
         )
 
     def draw(self, result):

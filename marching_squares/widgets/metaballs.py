@@ -21,10 +21,10 @@ import ipywidgets
 import numpy as np
 from matplotlib.figure import Figure
 
-from .. import marching_squares
+from .. import marching_squares, viz
 from ..contours import Contours
 from ..metaballs import DEFAULT_ISO, Metaballs
-from ..plotting import INSIDE_COLOR, draw_image_outline, image_axes, plot_contours
+from ..tutorial.measures import count_blobs
 from ._base import Experiment
 
 __all__ = [
@@ -32,34 +32,12 @@ __all__ = [
     "MetaballExperiment",
     "metaball_explorer",
     "animate_metaballs",
-    "count_blobs",
 ]
 
 #: Field size of the experiment and of the animation (rows, columns).
 DEFAULT_SHAPE = (48, 64)
 #: Time step between frames.
 DEFAULT_DT = 0.1
-
-
-def count_blobs(contours: Contours) -> int:
-    """Number of blobs: the closed rings with positive signed area.
-
-    Parameters
-    ----------
-    contours : Contours
-
-    Returns
-    -------
-    int
-        Outer boundaries only; holes (negative area) are not counted.
-
-    Examples
-    --------
-    >>> image = np.zeros((5, 9)); image[1:4, 1:3] = 1.0; image[1:4, 5:8] = 1.0
-    >>> count_blobs(marching_squares(image, 0.5))
-    2
-    """
-    return int(np.count_nonzero(contours.closed & (contours.signed_areas() > 0)))
 
 
 def _system(n_balls: int, shape, seed) -> Metaballs:
@@ -102,43 +80,56 @@ class MetaballExperiment(Experiment):
     linked to ``frame``.
     """
 
-    def __init__(self, shape=DEFAULT_SHAPE, *, n_balls=8, seed=0, dt=DEFAULT_DT,
-                 max_frames=300, interval=100):
+    def __init__(
+        self, shape=DEFAULT_SHAPE, *, n_balls=8, seed=0, dt=DEFAULT_DT, max_frames=300, interval=100
+    ):
         self.shape = (int(shape[0]), int(shape[1]))
         self.seed = seed
         self.dt = float(dt)
         self._cache = {}  # n_balls -> (frame, system)
         controls = {
             "iso": ipywidgets.FloatSlider(
-                value=DEFAULT_ISO, min=0.2, max=3.0, step=0.05, description="iso",
-                continuous_update=False, readout_format=".2f",
+                value=DEFAULT_ISO,
+                min=0.2,
+                max=3.0,
+                step=0.05,
+                description="iso",
+                continuous_update=False,
+                readout_format=".2f",
             ),
             "n_balls": ipywidgets.IntSlider(
-                value=int(n_balls), min=1, max=16, description="balls",
+                value=int(n_balls),
+                min=1,
+                max=16,
+                description="balls",
                 continuous_update=False,
             ),
             "frame": ipywidgets.IntSlider(
-                value=0, min=0, max=int(max_frames), description="frame",
+                value=0,
+                min=0,
+                max=int(max_frames),
+                description="frame",
                 continuous_update=False,
             ),
         }
         self.play = ipywidgets.Play(
-            value=0, min=0, max=int(max_frames), step=1, interval=int(interval),
+            value=0,
+            min=0,
+            max=int(max_frames),
+            step=1,
+            interval=int(interval),
             description="play",
         )
         # A kernel-side link: works without a front end (and in tests).
         self.link = ipywidgets.link((self.play, "value"), (controls["frame"], "value"))
 
-        height, width = self.shape
         self.figure = Figure(figsize=(5.6, 4.5))
         self.ax = self.figure.add_subplot()
-        image_axes(self.ax, self.shape)
-        self.image = self.ax.imshow(
-            np.zeros(self.shape), cmap="magma", vmin=0.0, vmax=3.0, interpolation="nearest",
-            extent=(-0.5, width - 0.5, height - 0.5, -0.5), origin="upper", zorder=0,
+        viz.image_axes(self.ax, self.shape)
+        self.image = viz.plot_field(self.ax, np.zeros(self.shape), cmap="magma", vmin=0.0, vmax=3.0)
+        self.dots = self.ax.scatter(
+            [], [], s=12, c="white", edgecolors="black", linewidths=0.5, zorder=5
         )
-        self.dots = self.ax.scatter([], [], s=12, c="white", edgecolors="black",
-                                    linewidths=0.5, zorder=5)
         self.title = self.ax.set_title("", fontsize=10)
         self.contour_artists = {}
         self.figure.subplots_adjust(left=0.02, right=0.98, bottom=0.02, top=0.93)
@@ -165,18 +156,25 @@ class MetaballExperiment(Experiment):
         field = system.field(self.shape)
         contours = marching_squares(field, float(iso))
         return MetaballFrame(
-            int(frame), system.time, system.positions.copy(), field, contours,
+            int(frame),
+            system.time,
+            system.positions.copy(),
+            field,
+            contours,
             count_blobs(contours),
         )
 
     # -- drawing -----------------------------------------------------------
     def draw(self, result: MetaballFrame) -> None:
         """Update the field image and the particles; redraw the contours."""
-        for artist in _flatten(self.contour_artists):
-            artist.remove()
+        viz.remove_artists(self.contour_artists)
         self.image.set_data(result.field)
-        self.contour_artists = plot_contours(
-            self.ax, result.contours, color=INSIDE_COLOR, alpha=0.55, linewidth=1.2,
+        self.contour_artists = viz.plot_contours(
+            self.ax,
+            result.contours,
+            color=viz.INSIDE_COLOR,
+            alpha=0.55,
+            linewidth=1.2,
             edgecolor="white",
         )
         self.dots.set_offsets(result.positions)
@@ -186,24 +184,18 @@ class MetaballExperiment(Experiment):
 
     def layout(self):
         """Iso and ball sliders, then play / pause with the frame slider."""
-        return ipywidgets.VBox([
-            ipywidgets.HBox([self.controls["iso"], self.controls["n_balls"]]),
-            ipywidgets.HBox([self.play, self.controls["frame"]]),
-            self.output,
-        ])
+        return ipywidgets.VBox(
+            [
+                ipywidgets.HBox([self.controls["iso"], self.controls["n_balls"]]),
+                ipywidgets.HBox([self.play, self.controls["frame"]]),
+                self.output,
+            ]
+        )
 
 
-def _flatten(artists: dict) -> list:
-    flat = []
-    for value in artists.values():
-        if value is None:
-            continue
-        flat.extend(value if isinstance(value, list) else [value])
-    return flat
-
-
-def metaball_explorer(shape=DEFAULT_SHAPE, *, n_balls=8, seed=0, dt=DEFAULT_DT,
-                      max_frames=300) -> MetaballExperiment:
+def metaball_explorer(
+    shape=DEFAULT_SHAPE, *, n_balls=8, seed=0, dt=DEFAULT_DT, max_frames=300
+) -> MetaballExperiment:
     """Return the live metaballs experiment of notebook 09.
 
     Parameters
@@ -234,8 +226,17 @@ def metaball_explorer(shape=DEFAULT_SHAPE, *, n_balls=8, seed=0, dt=DEFAULT_DT,
     return MetaballExperiment(shape, n_balls=n_balls, seed=seed, dt=dt, max_frames=max_frames)
 
 
-def animate_metaballs(n_frames=40, *, n_balls=8, shape=DEFAULT_SHAPE, dt=DEFAULT_DT,
-                      iso=DEFAULT_ISO, seed=0, figsize=(3.6, 2.9), dpi=60):
+def animate_metaballs(
+    n_frames=40,
+    *,
+    n_balls=8,
+    shape=DEFAULT_SHAPE,
+    dt=DEFAULT_DT,
+    iso=DEFAULT_ISO,
+    seed=0,
+    figsize=(3.6, 2.9),
+    dpi=60,
+):
     """Make a short animation of contoured metaballs.
 
     Every frame shows the filled contours of the field at `iso` and the
@@ -280,20 +281,20 @@ def animate_metaballs(n_frames=40, *, n_balls=8, shape=DEFAULT_SHAPE, dt=DEFAULT
 
     figure = Figure(figsize=figsize, dpi=dpi)
     ax = figure.add_axes((0.0, 0.0, 1.0, 0.9))
-    image_axes(ax, shape, margin=1.0)
-    draw_image_outline(ax, shape, color="0.3", linewidth=1.0)
+    viz.image_axes(ax, shape, margin=1.0)
+    viz.draw_image_outline(ax, shape, color="0.3", linewidth=1.0)
     dots = ax.scatter([], [], s=6, c="black", zorder=5)
     title = ax.set_title("", fontsize=8)
     state = {"artists": {}}
 
     def update(index):
-        for artist in _flatten(state["artists"]):
-            artist.remove()
-        state["artists"] = plot_contours(ax, contours[index], color=INSIDE_COLOR,
-                                         linewidth=1.0)
+        viz.remove_artists(state["artists"])
+        state["artists"] = viz.plot_contours(
+            ax, contours[index], color=viz.INSIDE_COLOR, linewidth=1.0
+        )
         dots.set_offsets(frames[index][0])
         title.set_text(f"t = {index * dt:.1f}: {count_blobs(contours[index])} blobs")
-        return [dots, title, *_flatten(state["artists"])]
+        return [dots, title, *viz.flatten_artists(state["artists"])]
 
     animation = FuncAnimation(figure, update, frames=n_frames, interval=100, blit=False)
     animation.contours = contours

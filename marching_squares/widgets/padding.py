@@ -1,16 +1,16 @@
 """Experiment of notebook 07: what padding does at the image border.
 
 :func:`padding_explorer` shows the shapes of
-:func:`~marching_squares.shapes.border_shapes` (or any image) contoured with
+:func:`~marching_squares.samples.border_shapes` (or any image) contoured with
 and without padding.  Without padding, every outline that reaches the image
 border stays an open chain whose two ends dangle on the border; with
 padding, every outline closes along the centres of the border pixels and
 the filled area is the one that contourpy's ``filled(iso, inf)`` covers.
 
-The module also holds the small pure helpers the notebook uses to talk about
-the border: :func:`border_points` (which vertices close a ring along the
-border) and :func:`contourpy_filled_area` (the area of the independent
-oracle).
+The small pure helpers the notebook uses to talk about the border,
+:func:`~marching_squares.tutorial.border_points` and
+:func:`~marching_squares.tutorial.contourpy_filled_area`, live in
+:mod:`marching_squares.tutorial.measures`.
 """
 
 from __future__ import annotations
@@ -21,94 +21,17 @@ import ipywidgets
 import numpy as np
 from matplotlib.figure import Figure
 
-from .. import marching_squares
-from .._validation import as_image
+from .. import marching_squares, viz
 from ..contours import Contours
-from ..plotting import draw_image_outline, image_axes, plot_contours, plot_field
-from ..shapes import BORDER_SHAPES_ISO, border_shapes
+from ..samples import BORDER_SHAPES_ISO, border_shapes
+from ..tutorial.measures import contourpy_filled_area
 from ._base import Experiment
 
 __all__ = [
     "PaddingResult",
     "PaddingExperiment",
     "padding_explorer",
-    "border_points",
-    "contourpy_filled_area",
 ]
-
-
-def border_points(contours: Contours) -> np.ndarray:
-    """Mark the vertices that close a ring along the image border.
-
-    With ``pad=True`` a vertex whose grid edge leads into the padding is put
-    on the centre of the border pixel, so both of its ``vertex_pixels`` are
-    that pixel.  Vertices next to NaN pixels are marked the same way.
-
-    Parameters
-    ----------
-    contours : Contours
-
-    Returns
-    -------
-    ndarray of bool, shape (N,)
-        True for the vertices that sit on a pixel centre by border closure.
-
-    Examples
-    --------
-    >>> image = np.zeros((3, 4)); image[:, :2] = 1.0     # touches the left border
-    >>> c = marching_squares(image, 0.5)
-    >>> c.vertices[border_points(c)].tolist()
-    [[0.0, 0.0], [1.0, 0.0], [1.0, 2.0], [0.0, 2.0], [0.0, 1.0]]
-    """
-    pixels = np.asarray(contours.vertex_pixels)
-    return pixels[:, 0] == pixels[:, 1]
-
-
-def contourpy_filled_area(image, iso: float) -> float:
-    """Area of the region that contourpy's ``filled(iso, inf)`` covers.
-
-    This is an oracle independent of this package: contourpy (a dependency
-    of Matplotlib) fills the region ``iso < z <= inf`` of the image, with
-    pixel centres at integer coordinates as here.
-
-    Parameters
-    ----------
-    image : array_like, shape (H, W)
-        Real data; NaN pixels are masked out.
-    iso : float
-        The lower level.
-
-    Returns
-    -------
-    float
-        The sum of the signed (shoelace) areas of contourpy's polygons:
-        outer boundaries count positive, holes negative.
-
-    Examples
-    --------
-    >>> image = np.zeros((4, 4)); image[1:3, 1:3] = 1.0
-    >>> contourpy_filled_area(image, 0.5)
-    3.5
-    """
-    import contourpy
-
-    values, invalid = as_image(image)
-    z = values.astype(np.float64)
-    if invalid is not None:
-        z = np.ma.masked_array(z, mask=invalid)
-    generator = contourpy.contour_generator(z=z, fill_type="OuterOffset")
-    points, offsets = generator.filled(float(iso), np.inf)
-    total = 0.0
-    for polygon, bounds in zip(points, offsets, strict=True):
-        # contourpy repeats the first point of every ring, so the shoelace
-        # terms between consecutive points close each ring; only the terms
-        # that jump from one ring to the next are dropped.
-        x, y = polygon[:, 0], polygon[:, 1]
-        cross = x[:-1] * y[1:] - x[1:] * y[:-1]
-        keep = np.ones(cross.size, dtype=bool)
-        keep[bounds[1:-1] - 1] = False
-        total += 0.5 * float(cross[keep].sum())
-    return total
 
 
 @dataclass(frozen=True)
@@ -179,9 +102,9 @@ class PaddingExperiment(Experiment):
         }
         self.figure = Figure(figsize=figsize)
         self.ax = self.figure.add_subplot()
-        image_axes(self.ax, self.image.shape, margin=1.5)
-        plot_field(self.ax, self.image, cmap="Greys", alpha=0.35)
-        draw_image_outline(self.ax, self.image.shape, color="0.3", linewidth=1.0)
+        viz.image_axes(self.ax, self.image.shape, margin=1.5)
+        viz.plot_field(self.ax, self.image, cmap="Greys", alpha=0.35)
+        viz.draw_image_outline(self.ax, self.image.shape, color="0.3", linewidth=1.0)
         self.title = self.ax.set_title("", fontsize=10)
         self.contour_artists = {}
         self.figure.subplots_adjust(left=0.02, right=0.98, bottom=0.02, top=0.92)
@@ -198,25 +121,11 @@ class PaddingExperiment(Experiment):
 
     def draw(self, result: PaddingResult) -> None:
         """Replace the contour artists and the title."""
-        for artist in _flatten(self.contour_artists):
-            artist.remove()
-        self.contour_artists = plot_contours(
+        viz.remove_artists(self.contour_artists)
+        self.contour_artists = viz.plot_contours(
             self.ax, result.contours, colors="auto", alpha=0.75, linewidth=1.5
         )
         self.title.set_text(result.summary())
-
-
-def _flatten(artists: dict) -> list:
-    """All artists of a :func:`plot_contours` result, in one list."""
-    flat = []
-    for value in artists.values():
-        if value is None:
-            continue
-        if isinstance(value, list):
-            flat.extend(value)
-        else:
-            flat.append(value)
-    return flat
 
 
 def padding_explorer(image=None, iso=None) -> PaddingExperiment:
@@ -225,10 +134,10 @@ def padding_explorer(image=None, iso=None) -> PaddingExperiment:
     Parameters
     ----------
     image : array_like, shape (H, W), optional
-        Default :func:`~marching_squares.shapes.border_shapes`.
+        Default :func:`~marching_squares.samples.border_shapes`.
     iso : float, optional
         Initial iso value.  Default
-        :data:`~marching_squares.shapes.BORDER_SHAPES_ISO`.
+        :data:`~marching_squares.samples.BORDER_SHAPES_ISO`.
 
     Returns
     -------

@@ -28,9 +28,8 @@ import numpy as np
 from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 
-from .. import marching_squares
+from .. import marching_squares, viz
 from ..contours import Contours
-from ..plotting import HIGHLIGHT_COLOR, image_axes, plot_case_glyph, plot_contours
 from ..saddles import SADDLE_RULES, resolve_saddles
 from ._base import Experiment
 
@@ -41,7 +40,6 @@ __all__ = [
     "cell_image",
     "bilinear_patch",
     "bilinear_saddle",
-    "plot_rule_comparison",
 ]
 
 #: Corner values of the first view: a case 5 cell where the rules disagree
@@ -217,13 +215,6 @@ def _patch_iso_lines(patch: np.ndarray, iso: float) -> list[np.ndarray]:
     return [ring * scale for ring in lines.rings()]
 
 
-def _glyph_artists(artists: dict) -> list:
-    flat = []
-    for value in artists.values():
-        flat.extend(value if isinstance(value, list) else [value])
-    return flat
-
-
 class SaddleExperiment(Experiment):
     """Four corner sliders and a rule dropdown on one cell.
 
@@ -240,9 +231,14 @@ class SaddleExperiment(Experiment):
 
         def slider(name, value, where):
             return ipywidgets.FloatSlider(
-                value=value, min=low, max=high, step=span / 40.0,
-                description=name, tooltip=f"value of corner {name} ({where})",
-                continuous_update=False, readout_format=".2f",
+                value=value,
+                min=low,
+                max=high,
+                step=span / 40.0,
+                description=name,
+                tooltip=f"value of corner {name} ({where})",
+                continuous_update=False,
+                readout_format=".2f",
             )
 
         controls = {
@@ -255,36 +251,56 @@ class SaddleExperiment(Experiment):
         self.figure = Figure(figsize=(8.0, 4.2))
         self.cell_ax, self.patch_ax = self.figure.subplots(1, 2)
         for ax in (self.cell_ax, self.patch_ax):
-            image_axes(ax, (2, 2), margin=0.3)
+            viz.image_axes(ax, (2, 2), margin=0.3)
         self.cell_ax.set_title("marching squares: the cell", fontsize=10)
         self.patch_ax.set_title("bilinear interpolant of the corners", fontsize=10)
         self.glyph = {}
         self.image = self.patch_ax.imshow(
-            np.zeros((self.samples, self.samples)), cmap="RdBu_r", vmin=low, vmax=high,
-            extent=(0.0, 1.0, 1.0, 0.0), origin="upper", interpolation="bilinear", zorder=0,
+            np.zeros((self.samples, self.samples)),
+            cmap="RdBu_r",
+            vmin=low,
+            vmax=high,
+            extent=(0.0, 1.0, 1.0, 0.0),
+            origin="upper",
+            interpolation="bilinear",
+            zorder=0,
         )
-        self.patch_ax.add_patch(
-            _cell_frame()
-        )
+        self.patch_ax.add_patch(_cell_frame())
         self.iso_lines = LineCollection(
-            [], colors="black", linewidths=1.8, linestyles="--", zorder=3,
+            [],
+            colors="black",
+            linewidths=1.8,
+            linestyles="--",
+            zorder=3,
             label="iso line of the interpolant",
         )
         self.patch_ax.add_collection(self.iso_lines, autolim=False)
         self.cell_lines = LineCollection(
-            [], colors="0.15", linewidths=2.5, alpha=0.6, zorder=2.5,
+            [],
+            colors="0.15",
+            linewidths=2.5,
+            alpha=0.6,
+            zorder=2.5,
             label="marching squares edges",
         )
         self.patch_ax.add_collection(self.cell_lines, autolim=False)
         self.centre_dot = self.patch_ax.scatter(
-            [0.5], [0.5], s=40, marker="D", facecolors="white", edgecolors=HIGHLIGHT_COLOR,
-            linewidths=1.5, zorder=4, label="centre (mean rule)",
+            [0.5],
+            [0.5],
+            s=40,
+            marker="D",
+            facecolors="white",
+            edgecolors=viz.HIGHLIGHT_COLOR,
+            linewidths=1.5,
+            zorder=4,
+            label="centre (mean rule)",
         )
         self.saddle_dot = self.patch_ax.scatter(
             [], [], s=70, marker="X", c="black", zorder=4, label="saddle point (asymptotic)"
         )
-        self.patch_ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.02), fontsize=8,
-                             ncol=2, frameon=False)
+        self.patch_ax.legend(
+            loc="upper center", bbox_to_anchor=(0.5, -0.02), fontsize=8, ncol=2, frameon=False
+        )
         self.info = self.figure.text(0.27, 0.02, "", ha="center", va="bottom", fontsize=9)
         self.figure.subplots_adjust(left=0.02, right=0.98, bottom=0.22, top=0.92, wspace=0.1)
         super().__init__(controls, self.figure)
@@ -292,12 +308,14 @@ class SaddleExperiment(Experiment):
     def layout(self):
         """The corner sliders placed as the corners are (D C over A B), then the rule."""
         c = self.controls
-        return ipywidgets.VBox([
-            ipywidgets.HBox([c["d"], c["c"]]),
-            ipywidgets.HBox([c["a"], c["b"]]),
-            c["rule"],
-            self.output,
-        ])
+        return ipywidgets.VBox(
+            [
+                ipywidgets.HBox([c["d"], c["c"]]),
+                ipywidgets.HBox([c["a"], c["b"]]),
+                c["rule"],
+                self.output,
+            ]
+        )
 
     def compute(self, a, b, c, d, rule) -> SaddleResult:
         """Case, rule decision, bilinear patch and edges of one cell (pure)."""
@@ -314,25 +332,37 @@ class SaddleExperiment(Experiment):
             mean = float(np.mean(values))
         saddle = None if np.isnan(values).any() else bilinear_saddle(values)
         return SaddleResult(
-            values, self.iso, str(rule), case, is_saddle, joined, mean, saddle, contours,
-            patch, _patch_iso_lines(patch, self.iso),
+            values,
+            self.iso,
+            str(rule),
+            case,
+            is_saddle,
+            joined,
+            mean,
+            saddle,
+            contours,
+            patch,
+            _patch_iso_lines(patch, self.iso),
         )
 
     def draw(self, result: SaddleResult) -> None:
         """Redraw the glyph; update the patch, its lines and the markers."""
-        for artist in _glyph_artists(self.glyph):
-            artist.remove()
-        self.glyph = plot_case_glyph(
-            self.cell_ax, result.case, result.joined, values=result.values, iso=result.iso,
-            centre=not np.isnan(result.mean), fmt="{:.2f}", fontsize=9,
+        viz.remove_artists(self.glyph)
+        self.glyph = viz.plot_case_glyph(
+            self.cell_ax,
+            result.case,
+            result.joined,
+            values=result.values,
+            iso=result.iso,
+            centre=not np.isnan(result.mean),
+            fmt="{:.2f}",
+            fontsize=9,
         )
         self.image.set_data(result.patch)
         self.iso_lines.set_segments(result.patch_lines)
         self.cell_lines.set_segments(result.contours.rings())
         inside = result.saddle is not None and all(0 <= t <= 1 for t in result.saddle[:2])
-        self.saddle_dot.set_offsets(
-            np.array([result.saddle[:2]]) if inside else np.zeros((0, 2))
-        )
+        self.saddle_dot.set_offsets(np.array([result.saddle[:2]]) if inside else np.zeros((0, 2)))
         self.cell_ax.set_title(f"marching squares: case {result.case}", fontsize=10)
         self.info.set_text(result.summary())
 
@@ -369,52 +399,3 @@ def saddle_explorer(values=DEFAULT_VALUES, iso=0.0, rule="asymptotic") -> Saddle
     True
     """
     return SaddleExperiment(values, iso, rule)
-
-
-# -- drawing -------------------------------------------------------------------
-
-
-def plot_rule_comparison(axes, image, iso, rules=SADDLE_RULES, *, fontsize=9):
-    """Contour one image with every saddle rule, one rule per axes.
-
-    Each panel fills the inside and circles the saddle cells: red where the
-    rule joins the inside corners, grey where it keeps them separate.
-
-    Parameters
-    ----------
-    axes : sequence of matplotlib.axes.Axes
-        One per rule.
-    image : array_like, shape (H, W)
-    iso : float
-    rules : sequence of str, optional
-        Default all four rules.
-    fontsize : float, optional
-        Size of the panel titles.
-
-    Returns
-    -------
-    list of Contours
-        The contours drawn, one per rule.
-    """
-    from ..dual_grid import cell_cases
-    from ..threshold import threshold
-
-    values = np.asarray(image, dtype=np.float64)
-    cases = cell_cases(threshold(values, iso))
-    rows, cols = np.nonzero((cases == 5) | (cases == 10))
-    corners = (values[rows + 1, cols], values[rows + 1, cols + 1],
-               values[rows, cols + 1], values[rows, cols])
-    results = []
-    for ax, rule in zip(axes, rules, strict=True):
-        contours = marching_squares(values, iso, saddle=rule)
-        image_axes(ax, values.shape)
-        ax.imshow(values, cmap="Greys", alpha=0.3, interpolation="nearest", zorder=0,
-                  extent=(-0.5, values.shape[1] - 0.5, values.shape[0] - 0.5, -0.5))
-        plot_contours(ax, contours, alpha=0.8, linewidth=0.8)
-        if rows.size:
-            joined = resolve_saddles(cases[rows, cols], *corners, iso, rule)
-            ax.scatter(cols + 0.5, rows + 0.5, s=40, marker="o", linewidths=1.3, zorder=5,
-                       facecolors="none", edgecolors=np.where(joined, HIGHLIGHT_COLOR, "0.3"))
-        ax.set_title(f"{rule}: {len(contours)} rings", fontsize=fontsize)
-        results.append(contours)
-    return results

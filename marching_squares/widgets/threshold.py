@@ -15,10 +15,10 @@ from dataclasses import dataclass
 import ipywidgets
 import numpy as np
 
-from .. import plotting
-from ..shapes import BUNNY_ISO, bunny
-from ..threshold import outside_mask, threshold
-from ._base import Experiment
+from .. import viz
+from ..reference.threshold import outside_mask, threshold
+from ..samples import BUNNY_ISO, bunny
+from ._base import Experiment, iso_slider
 
 __all__ = ["ThresholdResult", "ThresholdExplorer", "threshold_explorer", "MASK_LABELS"]
 
@@ -82,22 +82,8 @@ class ThresholdExplorer(Experiment):
         import matplotlib.pyplot as plt
 
         self.image = bunny((24, 24)) if image is None else np.asarray(image, dtype=float)
-        finite = self.image[np.isfinite(self.image)]
-        low, high = (float(finite.min()), float(finite.max())) if finite.size else (0.0, 1.0)
-        if high <= low:
-            high = low + 1.0
-        step = float(10.0 ** np.floor(np.log10((high - low) / 100.0)))
-        start = float(np.clip(BUNNY_ISO if iso is None else float(iso), low, high))
         controls = {
-            "iso": ipywidgets.FloatSlider(
-                value=start,
-                min=low,
-                max=high,
-                step=step,
-                description="iso",
-                readout_format=".2f",
-                continuous_update=False,
-            ),
+            "iso": iso_slider(self.image, BUNNY_ISO if iso is None else float(iso)),
             "invert": ipywidgets.Checkbox(
                 value=False, description="blog's inverted mask (1 = at or below iso)"
             ),
@@ -106,19 +92,19 @@ class ThresholdExplorer(Experiment):
         figure, (ax_field, ax_mask) = plt.subplots(1, 2, figsize=(8.0, 4.2), layout="constrained")
         height, width = self.image.shape
         for ax in (ax_field, ax_mask):
-            plotting.image_axes(ax, self.image.shape)
-        plotting.plot_field(ax_field, self.image, cmap="viridis")
+            viz.image_axes(ax, self.image.shape)
+        viz.plot_field(ax_field, self.image, cmap="viridis")
         ax_field.set_title("field, with the mask as dots")
         rows, cols = np.divmod(np.arange(height * width), width)
         size = float(np.clip(2400.0 / max(height, width) ** 1.2, 4.0, 80.0))
         self.dots = ax_field.scatter(
             cols, rows, s=size, c="white", edgecolors="0.3", linewidths=0.6, zorder=3
         )
-        self.mask_image = plotting.plot_mask(
+        self.mask_image = viz.plot_mask(
             ax_mask, np.zeros(self.image.shape, dtype=bool), style="image"
         )[0]
-        plotting.draw_pixel_grid(ax_mask, self.image.shape, color="0.8", linewidth=0.5, zorder=1)
-        plotting.draw_image_outline(ax_mask, self.image.shape, linewidth=1.0)
+        viz.draw_pixel_grid(ax_mask, self.image.shape, color="0.8", linewidth=0.5, zorder=1)
+        viz.draw_image_outline(ax_mask, self.image.shape, linewidth=1.0)
         self.mask_title = ax_mask.set_title("")
         self.caption = figure.suptitle("")
         self.axes = (ax_field, ax_mask)

@@ -1,0 +1,113 @@
+"""The drawing layer draws what the library computes, and nothing else.
+
+Oracles: the paths of the filled shapes are compared with
+``export.to_path`` vertex for vertex, the glyph edges with ``case_edges``,
+the glyph's case with a corner count written here, and its crossing points
+with the straight-line formula on each side.
+"""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+from marching_squares import case_edges, marching_squares, viz  # noqa: E402
+from marching_squares.export import to_path  # noqa: E402
+from marching_squares.hierarchy import shape_groups  # noqa: E402
+
+small_images = st.integers(3, 9).flatmap(
+    lambda n: st.lists(st.integers(0, 3), min_size=n * n, max_size=n * n).map(
+        lambda values: np.array(values, dtype=float).reshape(n, n)
+    )
+)
+corner_values = st.tuples(*[st.sampled_from([0.0, 0.5, 1.0, 2.0, 3.0])] * 4)
+
+
+def _axes():
+    return Figure().add_subplot()
+
+
+@settings(max_examples=40, deadline=None)
+@given(small_images)
+def test_filled_path_is_the_export_path(image):
+    contours = marching_squares(image, 1.5)
+    artists = viz.plot_contours(_axes(), contours)
+    if len(contours) == 0:
+        assert artists["fills"] == []
+        return
+    (patch,) = artists["fills"]
+    expected = to_path(contours)
+    np.testing.assert_array_equal(patch.get_path().vertices, expected.vertices)
+    np.testing.assert_array_equal(patch.get_path().codes, expected.codes)
+
+
+@settings(max_examples=25, deadline=None)
+@given(small_images)
+def test_coloured_shapes_are_the_hierarchy_groups(image):
+    contours = marching_squares(image, 1.5)
+    artists = viz.plot_contours(_axes(), contours, colors="auto")
+    groups = shape_groups(contours)
+    assert len(artists["fills"]) == len(groups)
+    for patch, group in zip(artists["fills"], groups, strict=True):
+        np.testing.assert_array_equal(patch.get_path().vertices, to_path(contours, group).vertices)
+
+
+@pytest.mark.parametrize("case", range(16))
+@pytest.mark.parametrize("joined", [False, True])
+def test_glyph_edges_are_the_case_table(case, joined):
+    artists = viz.plot_case_glyph(_axes(), case, joined=joined)
+    assert len(artists["edges"]) == len(case_edges(case, joined))
+    geometry = viz.glyph_geometry(case, joined)
+    assert geometry["edges"] == case_edges(case, joined)
+
+
+@settings(max_examples=80, deadline=None)
+@given(corner_values, st.sampled_from([0.25, 0.75, 1.5, 2.5]))
+def test_glyph_case_and_crossings_from_values(values, iso):
+    geometry = viz.glyph_geometry(values=values, iso=iso)
+    # Corner count, written independently: A=1, B=2, C=4, D=8 at or below iso.
+    assert geometry["case"] == sum(w for v, w in zip(values, (1, 2, 4, 8), strict=True) if v <= iso)
+    corners = geometry["corners"]
+    for side in range(4):
+        v0, v1 = values[side], values[(side + 1) % 4]
+        if (v0 > iso) == (v1 > iso):
+            continue
+        t = (iso - v0) / (v1 - v0)
+        expected = corners[side] + t * (corners[(side + 1) % 4] - corners[side])
+        np.testing.assert_allclose(geometry["crossings"][side], expected, atol=1e-12)
+
+
+def test_glyph_mean_rule_and_asymptotic_rule_can_disagree():
+    values, iso = (-0.3, 1.0, -0.3, 0.08), 0.0  # case 5: mean above, saddle below iso
+    assert viz.glyph_geometry(values=values, iso=iso, saddle="mean")["joined"]
+    assert not viz.glyph_geometry(values=values, iso=iso, saddle="asymptotic")["joined"]
+
+
+def test_glyph_refuses_a_case_that_contradicts_the_values():
+    with pytest.raises(ValueError, match="does not match"):
+        viz.plot_case_glyph(_axes(), 3, values=(2.0, 2.0, 2.0, 2.0), iso=1.0)
+
+
+def test_open_chains_are_lines_with_marked_ends():
+    image = np.zeros((5, 6))
+    image[:, :3] = 1.0
+    contours = marching_squares(image, 0.5, pad=False)
+    artists = viz.plot_contours(_axes(), contours)
+    assert artists["fills"] == [] and len(artists["lines"]) == 1
+    assert len(artists["ends"].get_offsets()) == 2 * int((~contours.closed).sum())
+
+
+def test_remove_artists_empties_the_axes():
+    ax = _axes()
+    image = np.zeros((6, 6))
+    image[2:4, 2:4] = 1.0
+    artists = viz.plot_contours(ax, marching_squares(image, 0.5), vertices=True)
+    viz.remove_artists(artists)
+    assert not ax.patches and not ax.collections
