@@ -146,12 +146,8 @@ def test_fixed_inputs(name):
     assert_same_for_every_option(image, iso)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="kernel bug: when iso - v_out and v_in - v_out both overflow to inf, "
-    "the kernel's edge fraction becomes NaN and is replaced by 0 (the vertex "
-    "goes to the outside pixel) instead of the true crossing (here t = 0.8)",
-)
 def test_overflowing_differences():
+    # iso - v_out and v_in - v_out both overflow to inf: both compute the
+    # crossing (t = 0.8) on halved values.
     image = np.array([[-1e308, 1.5e308, -1e308], [-1e308, -1e308, -1e308]])
     assert_same_contours(image, 1e308)

@@ -49,6 +49,10 @@ def edge_fraction(value_out, value_in, iso, interpolate):
         # Only the edges with a non-finite end or iso end up here.
         out, inn = value_out[bad], value_in[bad]
         fixed = np.where(out == -np.inf, np.where(inn == np.inf, 0.5, 1.0), 0.0)
+        # Finite ends whose differences overflow: the same formula, halved.
+        big = np.isfinite(out) & np.isfinite(inn)
+        out_half, in_half = out[big] / 2, inn[big] / 2
+        fixed[big] = (iso / 2 - out_half) / (in_half - out_half)
         fixed[np.isnan(out)] = 1.0
         fixed[out == iso] = 0.0
         t[bad] = fixed
