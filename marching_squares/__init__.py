@@ -1,27 +1,49 @@
 """marching-squares: the marching squares method, taught step by step and fast.
 
-The public face of the package.  The work lives in one module per step of
-the method:
+The public face of the package re-exports the names below.  The method is
+written twice, as one algorithm at two speeds that a test holds equal:
 
-========================  =================================================
-:mod:`.threshold`         step 1, the binary mask
-:mod:`.dual_grid`         step 2, cells and their case numbers
-:mod:`.case_table`        the 16 cases as oriented edges (data)
-:mod:`.indexing`          vertex ids from the grid edge they lie on
-:mod:`.interpolation`     step 4, vertex positions on their grid edges
-:mod:`.gluing`            step 5, edges into rings (cycles of a successor array)
-:mod:`.border`            padding and the image border
-:mod:`.saddles`           the ambiguous cases 5 and 10
-:mod:`.pipeline`          :func:`marching_squares`, composing the steps
-:mod:`.contours`          the :class:`Contours` result
-:mod:`.hierarchy`         which ring encloses which (parents, depth, shapes)
-:mod:`.bands`             filled bands ``lo < value <= hi``
-:mod:`.export`            shapely, GeoJSON, SVG and matplotlib output
-:mod:`.metaballs`         the particle system of the metaballs animation
-:mod:`.plotting`          the drawing functions of notebooks and figures
-:mod:`.figures`           the blog's figures (``python -m marching_squares.figures``)
-:mod:`.trace`             ``marching-squares trace``: image file to SVG/GeoJSON
-========================  =================================================
+=========================  ==================================================
+:mod:`.reference`          the readable implementation the tutorial teaches,
+                           one module per step (threshold, cells, edges,
+                           vertex ids, interpolation, gluing, border, clean-up)
+:mod:`._kernel`            the fast, vectorized implementation (private)
+:mod:`.pipeline`           :func:`marching_squares`: checks its input, runs
+                           the kernel (:func:`traced_marching_squares` reports
+                           each step)
+=========================  ==================================================
+
+Shared by both, each piece once:
+
+=========================  ==================================================
+:mod:`.case_table`         the 16 cases as oriented edges (data, and the
+                           tables derived from it)
+:mod:`.saddles`            the rules that decide the saddle cases 5 and 10
+:mod:`._options`           string options as enums (:class:`SaddleRule`)
+:mod:`._validation`        the checks at the boundary
+:mod:`._rings`             small ring utilities (next vertex, areas, ...)
+:mod:`._optional`          optional dependencies, named by their extra
+:mod:`.contours`           the results :class:`Contours` and :class:`Band`
+:mod:`.hierarchy`          which ring encloses which (parents, depth, shapes)
+:mod:`.bands`              filled bands ``lo < value <= hi``
+:mod:`.export`             shapely, GeoJSON, SVG and matplotlib paths
+:mod:`.accuracy`           vertex errors on a sampled circle
+:mod:`.metaballs`          the particle system of the metaballs animation
+:mod:`.samples`            the sample images and fields of tutorial, figures
+                           and benchmarks
+=========================  ==================================================
+
+Layers above the library, which the library never imports (they need the
+``plot``, ``notebooks`` or ``cli`` extras):
+
+=========================  ==================================================
+:mod:`.viz`                the one drawing layer (matplotlib)
+:mod:`.tutorial`           the tutorial's measurements (timings, traces)
+:mod:`.widgets`            the notebooks' experiments: controls only
+:mod:`.figures`            the blog's figures (``python -m marching_squares.figures``)
+:mod:`.trace`              ``marching-squares trace``: image file to SVG/GeoJSON
+:mod:`.cli`                the ``marching-squares`` command
+=========================  ==================================================
 
 Examples
 --------
@@ -34,20 +56,18 @@ Examples
 """
 
 from ._options import SaddleRule
-from .bands import Band, bands
+from .bands import bands
 from .case_table import CASE_EDGES, case_edges
-from .contours import Contours
-from .dual_grid import cell_cases
-from .gluing import glue_rings
-from .interpolation import interpolate_vertices
+from .contours import Band, Contours
 from .metaballs import Metaballs, metaball_field
-from .pipeline import marching_squares
-from .threshold import threshold
+from .pipeline import marching_squares, traced_marching_squares
+from .reference import cell_cases, glue_rings, interpolate_vertices, threshold
 
 __version__ = "0.1.0"
 
 __all__ = [
     "marching_squares",
+    "traced_marching_squares",
     "bands",
     "Contours",
     "Band",

@@ -56,10 +56,10 @@ import numpy as np
 
 from ._rings import at_inside_pixel, lattice_keys, reversed_order, ring_of_vertex, successors
 from ._validation import as_image, as_iso
+from ._kernel.gluing import glue_cycles
 from .contours import Band
-from .dual_grid import cell_cases
-from .gluing import glue_rings
 from .pipeline import marching_squares
+from .reference.cells import cell_cases
 
 __all__ = ["bands", "Band"]
 
@@ -416,9 +416,9 @@ def _glue(successor, subset):
     index = np.full(successor.size, -1, dtype=np.int64)
     index[alive] = np.arange(alive.size)
     compact = index[successor[alive]]
-    order, offsets, closed = glue_rings(compact)
-    if not closed.all():  # pragma: no cover - every live vertex is on a cycle
+    if np.any(compact < 0):  # pragma: no cover - every live vertex is on a cycle
         raise RuntimeError("bands: a ring did not close (a bug; please report)")
+    order, offsets = glue_cycles(compact)
     order = alive[order]
     # Drop rings with fewer than three distinct vertices.
     lengths = np.diff(offsets)

@@ -243,3 +243,8 @@ def test_traced_steps_are_reported_in_order():
     seen.clear()
     traced_marching_squares(np.zeros((5, 5)), 0.5, on_step=seen.append)
     assert tuple(seen) == STEPS[:3]  # nothing crossed: back after "crossed cells"
+
+
+def test_glue_cycles_of_nothing():
+    order, offsets = gluing.glue_cycles(np.zeros(0, dtype=np.int32))
+    assert order.size == 0 and offsets.tolist() == [0]

@@ -14,6 +14,7 @@ for ring.  One module per concern, composed by :func:`contour` below:
 :mod:`.border`      ``pad=False``: rings cut open at the border
 :mod:`.cleanup`     coincident vertices merged, collapsed rings dropped
 :mod:`.pixels`      ``vertex_pixels``, derived on demand
+:mod:`.blocks`      long arrays taken in cache-sized blocks
 ==================  =====================================================
 """
 

@@ -75,6 +75,8 @@ def glue_cycles(successor: np.ndarray, starts=None) -> tuple[np.ndarray, np.ndar
     ([0, 2, 1, 3, 4, 5], [0, 3, 4, 6])
     """
     n = successor.size
+    if n == 0:
+        return np.zeros(0, dtype=np.int32), np.zeros(1, dtype=np.int64)
     if starts is None:
         starts = np.arange(n)
     m = starts.size

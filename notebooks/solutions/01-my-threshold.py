@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from marching_squares.threshold import outside_mask, threshold
+from marching_squares.reference.threshold import outside_mask, threshold
 
 
 def my_threshold(image, iso):

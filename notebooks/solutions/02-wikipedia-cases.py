@@ -2,9 +2,9 @@
 
 import numpy as np
 
-from marching_squares.dual_grid import cell_cases
-from marching_squares.shapes import WORKED_EXAMPLE_ISO, worked_example
-from marching_squares.threshold import threshold
+from marching_squares.reference.cells import cell_cases
+from marching_squares.reference.threshold import threshold
+from marching_squares.samples import WORKED_EXAMPLE_ISO, worked_example
 
 
 def wikipedia_cases(inside):

@@ -2,8 +2,8 @@
 import numpy as np
 
 from marching_squares import marching_squares
-from marching_squares.indexing import cell_side_edge
-from marching_squares.shapes import WORKED_EXAMPLE_ISO, worked_example
+from marching_squares.reference.vertex_ids import cell_side_edge
+from marching_squares.samples import WORKED_EXAMPLE_ISO, worked_example
 
 
 def edge_id_from_pixels(first, second, shape):

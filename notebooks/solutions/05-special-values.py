@@ -4,7 +4,7 @@ import warnings
 
 import numpy as np
 
-from marching_squares.interpolation import edge_fraction
+from marching_squares.reference.interpolation import edge_fraction
 
 
 def my_edge_fraction(value_out, value_in, iso):
@@ -17,11 +17,11 @@ def my_edge_fraction(value_out, value_in, iso):
     t[plain] = (iso - value_out[plain]) / (value_in[plain] - value_out[plain])
     special = ~plain
     out, inn = value_out[special], value_in[special]
-    fixed = np.full(out.shape, 0.5)                   # -inf against +inf
-    fixed[(out == -np.inf) & (inn != np.inf)] = 1.0   # the line reaches iso at the end
-    fixed[(out > -np.inf) & (inn == np.inf)] = 0.0    # ... or at once
-    fixed[np.isnan(out)] = 1.0                        # missing: stay on the valid pixel
-    fixed[out == iso] = 0.0                           # exactly at iso: on that pixel
+    fixed = np.full(out.shape, 0.5)  # -inf against +inf
+    fixed[(out == -np.inf) & (inn != np.inf)] = 1.0  # the line reaches iso at the end
+    fixed[(out > -np.inf) & (inn == np.inf)] = 0.0  # ... or at once
+    fixed[np.isnan(out)] = 1.0  # missing: stay on the valid pixel
+    fixed[out == iso] = 0.0  # exactly at iso: on that pixel
     t[special] = fixed
     return t
 
@@ -37,7 +37,7 @@ value_out = np.concatenate([pairs[:, 0], random_out])
 value_in = np.concatenate([pairs[:, 1], random_in])
 
 with warnings.catch_warnings():
-    warnings.simplefilter("error")                    # any RuntimeWarning fails
+    warnings.simplefilter("error")  # any RuntimeWarning fails
     mine = my_edge_fraction(value_out, value_in, iso)
 
 for (v_out, v_in), t in zip(pairs, mine[: len(pairs)], strict=True):

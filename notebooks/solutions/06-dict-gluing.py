@@ -2,8 +2,8 @@
 import numpy as np
 
 from marching_squares import marching_squares
-from marching_squares.shapes import BUNNY_ISO, bunny
-from marching_squares.widgets.indexing import oriented_grid_edges, vertex_edge_ids
+from marching_squares.reference import oriented_grid_edges, vertex_edge_ids
+from marching_squares.samples import BUNNY_ISO, bunny
 
 
 def glue_with_dict(tails, heads):

@@ -13,7 +13,7 @@ we started from.
 import numpy as np
 
 from marching_squares import marching_squares
-from marching_squares.shapes import BORDER_SHAPES_ISO, border_shapes
+from marching_squares.samples import BORDER_SHAPES_ISO, border_shapes
 
 image = border_shapes()
 height, width = image.shape

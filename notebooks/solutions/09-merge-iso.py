@@ -12,7 +12,7 @@ threshold, and a bisection on the number of blobs finds it.
 
 from marching_squares import marching_squares
 from marching_squares.metaballs import metaball_field
-from marching_squares.widgets.metaballs import count_blobs
+from marching_squares.tutorial import count_blobs
 
 rho, distance = 5.0, 20.0
 shape = (48, 64)

@@ -13,7 +13,7 @@ from scipy.ndimage import gaussian_filter
 from skimage.measure import euler_number
 
 from marching_squares import marching_squares
-from marching_squares.shapes import gallery_drawing
+from marching_squares.samples import gallery_drawing
 
 
 def euler_from_rings(contours):

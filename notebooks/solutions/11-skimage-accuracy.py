@@ -25,8 +25,9 @@ for n in sizes:
     xy = line[:-1, ::-1]  # drop the repeated point; (row, column) -> (x, y)
     polygon = SimpleNamespace(vertices=xy, offsets=np.array([0, len(xy)]), closed=np.array([True]))
     theirs.append(circle_errors(polygon, circle.centre, circle.radius))
-    ours.append(circle_errors(marching_squares(circle.image, circle.iso), circle.centre,
-                              circle.radius))
+    ours.append(
+        circle_errors(marching_squares(circle.image, circle.iso), circle.centre, circle.radius)
+    )
 
 radius = 0.35 * (sizes - 1)
 their_distance = np.array([e.max_vertex_distance for e in theirs]) / radius
@@ -36,9 +37,11 @@ our_area = np.array([e.area_error for e in ours])
 distance_fit = convergence_order(sizes, their_distance)
 area_fit = convergence_order(sizes, their_area)
 print(f"scikit-image: distance order {distance_fit.order:.2f}, area order {area_fit.order:.2f}")
-print("largest relative difference from the library's errors:",
-      f"{np.max(np.abs(their_distance / our_distance - 1)):.1e} (distance),",
-      f"{np.max(np.abs(their_area / our_area - 1)):.1e} (area)")
+print(
+    "largest relative difference from the library's errors:",
+    f"{np.max(np.abs(their_distance / our_distance - 1)):.1e} (distance),",
+    f"{np.max(np.abs(their_area / our_area - 1)):.1e} (area)",
+)
 
 # Same method, same accuracy: scikit-image interpolates linearly along the grid
 # edges too, so it finds the same vertices (its line just starts elsewhere and
