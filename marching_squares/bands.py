@@ -54,9 +54,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._kernel.gluing import glue_cycles
 from ._rings import at_inside_pixel, lattice_keys, reversed_order, ring_of_vertex, successors
 from ._validation import as_image, as_iso
-from ._kernel.gluing import glue_cycles
 from .contours import Band
 from .pipeline import marching_squares
 from .reference.cells import cell_cases

@@ -213,8 +213,9 @@ def edge_lookup() -> dict[str, np.ndarray]:
     (3, 0, 1)
     """
     from_side, to_side = segment_tables()
-    tables = {name: np.zeros(64, dtype=np.int8) for name in
-              ("out_row", "out_col", "in_drow", "in_dcol")}
+    tables = {
+        name: np.zeros(64, dtype=np.int8) for name in ("out_row", "out_col", "in_drow", "in_dcol")
+    }
     tables["from_side"] = from_side.reshape(-1).copy()
     tables["to_side"] = to_side.reshape(-1).copy()
     for case in range(16):

@@ -111,7 +111,10 @@ def entries():
 def test_corner_weights_and_sides_follow_the_picture():
     assert {k: w for k, (_, _, w) in CORNER_WEIGHTS.items()} == {"A": 1, "B": 2, "C": 4, "D": 8}
     assert {k: (dr, dc) for k, (dr, dc, _) in CORNER_WEIGHTS.items()} == {
-        "A": (1, 0), "B": (1, 1), "C": (0, 1), "D": (0, 0)
+        "A": (1, 0),
+        "B": (1, 1),
+        "C": (0, 1),
+        "D": (0, 0),
     }
     # Side k runs from corner k to corner k + 1 in the order A, B, C, D.
     order = "ABCD"
@@ -164,9 +167,7 @@ def test_neighbouring_cells_hand_the_shared_vertex_on():
         (RIGHT, LEFT, {"B": "A", "C": "D"}),  # second cell to the right
         (BOTTOM, TOP, {"A": "D", "B": "C"}),  # second cell below
     ]
-    for (side1, side2, same), (c1, j1), (c2, j2) in itertools.product(
-        pairs, entries(), entries()
-    ):
+    for (side1, side2, same), (c1, j1), (c2, j2) in itertools.product(pairs, entries(), entries()):
         in1, in2 = inside_corners(c1), inside_corners(c2)
         if any((k1 in in1) != (k2 in in2) for k1, k2 in same.items()):
             continue

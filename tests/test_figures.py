@@ -27,8 +27,8 @@ from matplotlib.figure import Figure  # noqa: E402
 from scipy import ndimage  # noqa: E402
 
 from marching_squares import figures, marching_squares, samples, viz  # noqa: E402
-from marching_squares.hierarchy import shape_groups  # noqa: E402
 from marching_squares.case_table import SADDLE_CASES  # noqa: E402
+from marching_squares.hierarchy import shape_groups  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 NAMES = figures.figure_names()
@@ -50,8 +50,14 @@ def generated(tmp_path_factory):
 
 def test_seventeen_figures_with_the_blog_names():
     expected = {
-        "bunny-conc.png", "cases.svg", "cell-vertex-order.svg", "step-ind.svg",
-        "non-padded.png", "padded.png", "ambiguity.svg", "example.png",
+        "bunny-conc.png",
+        "cases.svg",
+        "cell-vertex-order.svg",
+        "step-ind.svg",
+        "non-padded.png",
+        "padded.png",
+        "ambiguity.svg",
+        "example.png",
         "metaballs-animation.mp4",
     } | {f"step{k}.svg" for k in range(1, 9)}
     assert set(NAMES) == expected
@@ -152,7 +158,10 @@ def test_bad_frame_count(tmp_path):
 def test_runs_as_a_module():
     result = subprocess.run(
         [sys.executable, "-m", "marching_squares.figures", "--list"],
-        capture_output=True, text=True, check=False, timeout=120,
+        capture_output=True,
+        text=True,
+        check=False,
+        timeout=120,
     )
     assert result.returncode == 0, result.stderr
     assert result.stdout.split() == NAMES
@@ -187,8 +196,12 @@ def test_glyph_shading_area_matches_corner_count(case, joined):
 def test_glyph_mean_rule_matches_the_library():
     """The glyph's default saddle decision agrees with marching_squares."""
     iso = 1.5
-    for values in [(1.0, 1.9, 1.1, 1.6), (1.0, 2.6, 1.2, 2.4), (1.8, 1.0, 1.7, 1.1),
-                   (2.4, 1.2, 2.8, 1.2)]:
+    for values in [
+        (1.0, 1.9, 1.1, 1.6),
+        (1.0, 2.6, 1.2, 2.4),
+        (1.8, 1.0, 1.7, 1.1),
+        (2.4, 1.2, 2.8, 1.2),
+    ]:
         a, b, c, d = values
         image = np.array([[d, c], [a, b]])  # D upper left, A lower left
         rings = len(marching_squares(image, iso, saddle="mean"))
@@ -286,7 +299,8 @@ def test_mask_cases_and_indices_text():
     cases = np.arange(16, dtype=np.uint8).reshape(4, 4)
     texts = viz.plot_cell_cases(ax, cases)
     assert [(t.get_position(), t.get_text()) for t in texts[:2]] == [
-        ((0.5, 0.5), "0"), ((1.5, 0.5), "1")
+        ((0.5, 0.5), "0"),
+        ((1.5, 0.5), "1"),
     ]
     labels = viz.plot_pixel_indices(ax, (2, 3))
     assert [t.get_text() for t in labels] == ["0", "1", "2", "3", "4", "5"]
@@ -336,8 +350,9 @@ def test_viz_does_not_choose_a_backend():
         "import sys, marching_squares.viz, marching_squares.figures;"
         "print('matplotlib.pyplot' in sys.modules)"
     )
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                            check=True, timeout=120)
+    result = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=120
+    )
     assert result.stdout.strip() == "False"
 
 
@@ -371,8 +386,13 @@ def test_border_shapes_touch_the_border():
     assert inside[0, 0]  # a shape covers the top-left corner
     labels, count = ndimage.label(inside)
     touching = [
-        {side for side, edge in zip("TBLR", (labels[0], labels[-1], labels[:, 0],
-                                             labels[:, -1]), strict=True) if k in edge}
+        {
+            side
+            for side, edge in zip(
+                "TBLR", (labels[0], labels[-1], labels[:, 0], labels[:, -1]), strict=True
+            )
+            if k in edge
+        }
         for k in range(1, count + 1)
     ]
     assert sum(len(t) >= 2 for t in touching) >= 3  # crossing the image
@@ -396,7 +416,9 @@ def test_gallery_has_nested_holes():
     holes = [k for g in groups for k in g[1:]]
     outers = [g[0] for g in groups]
     nested = [
-        o for o in outers for h in holes
+        o
+        for o in outers
+        for h in holes
         if matplotlib.path.Path(contours[h]).contains_point(contours[o][0])
     ]
     assert len(nested) >= 2

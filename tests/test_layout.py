@@ -33,8 +33,11 @@ def module_files():
 def imported_modules(path: pathlib.Path, parts) -> set[str]:
     """Absolute names of the package modules that a file imports."""
     tree = ast.parse(path.read_text())
-    package = ["marching_squares", *parts[:-1]] if parts[-1] != "__init__" else [
-        "marching_squares", *parts[:-1]]
+    package = (
+        ["marching_squares", *parts[:-1]]
+        if parts[-1] != "__init__"
+        else ["marching_squares", *parts[:-1]]
+    )
     names = set()
     for node in ast.walk(tree):
         if isinstance(node, ast.ImportFrom):
@@ -75,8 +78,12 @@ def test_reference_and_kernel_do_not_import_each_other():
 def code_lines(node: ast.FunctionDef, source: list[str]) -> int:
     """Lines of a function that are neither blank, comments nor its docstring."""
     body = node.body
-    start = body[0].end_lineno if isinstance(body[0], ast.Expr) and isinstance(
-        getattr(body[0], "value", None), ast.Constant) else node.lineno
+    start = (
+        body[0].end_lineno
+        if isinstance(body[0], ast.Expr)
+        and isinstance(getattr(body[0], "value", None), ast.Constant)
+        else node.lineno
+    )
     lines = source[start : node.end_lineno]
     return sum(1 for line in lines if line.strip() and not line.strip().startswith("#"))
 
@@ -89,8 +96,9 @@ def test_the_reference_has_no_long_function():
                 assert code_lines(node, source) <= 40, f"{path.name}:{node.name}"
 
 
-@pytest.mark.parametrize("package", ["marching_squares", "marching_squares._kernel",
-                                     "marching_squares.reference"])
+@pytest.mark.parametrize(
+    "package", ["marching_squares", "marching_squares._kernel", "marching_squares.reference"]
+)
 def test_every_module_is_named_in_its_package_docstring(package):
     module = importlib.import_module(package)
     for info in pkgutil.iter_modules(module.__path__):

@@ -121,7 +121,7 @@ def successor_trace(tails, heads) -> list[GlueStep]:
 
     The vertex ids are relabelled ``0..N-1`` with :func:`numpy.unique`, the
     successor array is built with
-    :func:`marching_squares.gluing.successors_from_edges`, and each ring is
+    :func:`marching_squares.reference.gluing.successors_from_edges`, and each ring is
     walked from its first edge by following it.  Open chains are walked
     from their first edge (the one whose tail no edge arrives at).
 

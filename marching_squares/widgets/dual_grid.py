@@ -3,7 +3,7 @@
 :func:`dual_grid_explorer` draws a small image with its values, the
 thresholded mask as dots at the pixel centres, the dual grid whose cells have
 those centres as corners, and the case number of every cell from
-:func:`marching_squares.dual_grid.cell_cases`.  An iso slider re-thresholds
+:func:`marching_squares.reference.cells.cell_cases`.  An iso slider re-thresholds
 the image; a checkbox adds the contour that marching squares draws through
 the crossed cells.
 """

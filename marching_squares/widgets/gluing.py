@@ -9,7 +9,7 @@ by step, so that a slider can replay them edge by edge:
   tail is the chain's head (append) or whose head is the chain's tail
   (prepend).  The scans make it quadratic in the number of edges.
 * ``"successor"``: every edge looks its follower up in the successor array
-  (:func:`marching_squares.gluing.successors_from_edges`), one array access
+  (:func:`marching_squares.reference.gluing.successors_from_edges`), one array access
   per edge, so the whole gluing is linear.
 
 =============================  ===================================================
@@ -23,7 +23,7 @@ function                       does
 
 The traces loop over the edges in Python on purpose: they replay a method
 for the reader and record what it does at every step.  The library's own
-gluing (:func:`marching_squares.gluing.glue_rings`) has no such loop.
+gluing (:func:`marching_squares.reference.gluing.glue_rings`) has no such loop.
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """Experiments and helpers for notebook 04: one id per vertex.
 
 A vertex of marching squares lies on a *grid edge*, the segment between two
-neighbouring pixel centres.  :mod:`marching_squares.indexing` numbers the
+neighbouring pixel centres.  :mod:`marching_squares.reference.vertex_ids` numbers the
 grid edges with a closed formula; the experiment here lets the reader pick a
 cell and one of its sides and see which grid edge that is, its id, its two
 pixels and the neighbouring cell that computes the same id.

@@ -3,9 +3,9 @@
 :func:`threshold_explorer` shows a coarse field with a dot at every pixel
 centre, black where the mask is 1 and white where it is 0, next to the mask
 on its own.  An iso slider moves the threshold; a checkbox switches between
-the library's mask (:func:`marching_squares.threshold.threshold`, 1 = inside,
+the library's mask (:func:`marching_squares.reference.threshold.threshold`, 1 = inside,
 as on Wikipedia) and the blog's inverted one
-(:func:`marching_squares.threshold.outside_mask`, 1 = at or below iso).
+(:func:`marching_squares.reference.threshold.outside_mask`, 1 = at or below iso).
 """
 
 from __future__ import annotations

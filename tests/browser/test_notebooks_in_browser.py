@@ -663,7 +663,7 @@ def test_tutorial_notebook_in_browser(notebook, jupyter_server, browser_page, sc
 # --------------------------------------------------------------------------
 # Tests of the checker, on generated notebooks
 # --------------------------------------------------------------------------
-GOOD_SLIDER_OUTPUT = '''\
+GOOD_SLIDER_OUTPUT = """\
 import ipywidgets as widgets
 from IPython.display import display
 
@@ -681,9 +681,9 @@ def show(change=None):
 slider.observe(show, names="value")
 show()
 display(widgets.VBox([slider, out]))
-'''
+"""
 
-GOOD_DROPDOWN_PLOT = '''\
+GOOD_DROPDOWN_PLOT = """\
 import matplotlib.pyplot as plt
 import numpy as np
 from ipywidgets import interact
@@ -696,7 +696,7 @@ def draw(power=1):
     ax.plot(x, x ** power)
     ax.set_title(f"x to the power {power}")
     plt.show()
-'''
+"""
 
 BROKEN_UNKNOWN_MODULE = '''\
 import ipywidgets as widgets
@@ -731,20 +731,20 @@ class NoViewSlider(widgets.IntSlider):
 NoViewSlider(value=1)
 '''
 
-UNWIRED_SLIDER = '''\
+UNWIRED_SLIDER = """\
 import ipywidgets as widgets
 
 print("this text never changes")
 widgets.IntSlider(value=5, min=0, max=10, description="idle")
-'''
+"""
 
-DANGLING_WIDGET_VIEW = '''\
+DANGLING_WIDGET_VIEW = """\
 from IPython.display import display
 
 # A widget view whose model exists neither in the kernel nor in the page.
 view = {"model_id": "0123456789abcdef", "version_major": 2, "version_minor": 0}
 display({"application/vnd.jupyter.widget-view+json": view}, raw=True)
-'''
+"""
 
 RAISES = "1 / 0\n"
 
@@ -801,6 +801,7 @@ def test_checker_passes_slider_printing_into_output(
     )
     assert report.ok, report.explain()
     assert report.interaction["kind"] == "slider", report.explain()
+
     # The printed text is an independent witness of the new slider value.
     def printed(parts):
         return {int(m) for part in parts for m in re.findall(r"n squared is (\d+)", part)}
