@@ -143,6 +143,22 @@ def _faint_values(ax, image, offset=(0.0, -0.3)):
         )
 
 
+def _polygon_with_vertices(ax, contours, image, iso):
+    """The polygon of steps 5 and 6: translucent fill, marked vertices, the mask's dots."""
+    msp.plot_contours(
+        ax,
+        contours,
+        color=msp.INSIDE_COLOR,
+        alpha=0.35,
+        edgecolor=msp.INSIDE_COLOR,
+        linewidth=2.5,
+        vertices=True,
+        vertex_color="#1f3f6e",
+        vertex_size=30,
+    )
+    msp.plot_mask(ax, threshold(image, iso), size=70)
+
+
 # -- the figures -------------------------------------------------------------
 
 
@@ -314,18 +330,7 @@ def fig_step5(path: Path) -> Path:
     fig, ax = _step_axes()
     msp.image_axes(ax, image.shape, margin=_MARGIN)
     msp.plot_dual_grid(ax, image.shape, linewidth=1.0, color="0.7")
-    msp.plot_contours(
-        ax,
-        contours,
-        color=msp.INSIDE_COLOR,
-        alpha=0.35,
-        edgecolor=msp.INSIDE_COLOR,
-        linewidth=2.5,
-        vertices=True,
-        vertex_color="#1f3f6e",
-        vertex_size=30,
-    )
-    msp.plot_mask(ax, threshold(image, iso), size=70)
+    _polygon_with_vertices(ax, contours, image, iso)
     _legend_dots(ax, iso)
     return _save(fig, path)
 
@@ -342,18 +347,7 @@ def fig_step6(path: Path) -> Path:
     msp.plot_contours(
         ax, midpoints, fill=False, edgecolor=msp.INSIDE_COLOR, linewidth=1.0, linestyle="--"
     )
-    msp.plot_contours(
-        ax,
-        contours,
-        color=msp.INSIDE_COLOR,
-        alpha=0.35,
-        edgecolor=msp.INSIDE_COLOR,
-        linewidth=2.5,
-        vertices=True,
-        vertex_color="#1f3f6e",
-        vertex_size=30,
-    )
-    msp.plot_mask(ax, threshold(image, iso), size=70)
+    _polygon_with_vertices(ax, contours, image, iso)
     _faint_values(ax, image, offset=(0.24, -0.26))
     handles = [
         Line2D([], [], color="0.55", linewidth=3, label="grid edge of a vertex"),

@@ -38,102 +38,19 @@ from .._optional import import_optional
 
 import_optional("matplotlib", extra="plot", purpose="marching_squares.viz (drawing)")
 
-from ._style import (  # noqa: E402
-    DEPTH_COLORS,
-    GRID_COLOR,
-    HIGHLIGHT_COLOR,
-    INSIDE_COLOR,
-    PAPER_COLOR,
-    PIXEL_GRID_COLOR,
-    SHAPE_COLORS,
-    UNCROSSED_COLOR,
-    flatten_artists,
-    remove_artists,
-)
-from .cells import (  # noqa: E402
-    case_colors,
-    cell_axes,
-    draw_side_edges,
-    glyph_geometry,
-    plot_case_glyph,
-    plot_case_table,
-    plot_cell_cases,
-    plot_cell_order,
-    side_midpoints,
-)
-from .charts import (  # noqa: E402
-    plot_convergence,
-    plot_edge_profile,
-    plot_power_laws,
-    plot_scaling,
-    plot_step_times,
-)
-from .contours import (  # noqa: E402
-    contour_segments,
-    fill_bands,
-    fill_shapes,
-    label_rings,
-    paint_rings,
-    plot_contours,
-    plot_ring_tree,
-    plot_rule_comparison,
-    plot_vertex_edges,
-    plot_vertex_table,
-)
-from .images import (  # noqa: E402
-    draw_image_outline,
-    draw_pixel_grid,
-    image_axes,
-    plot_dual_grid,
-    plot_edge_ids,
-    plot_field,
-    plot_mask,
-    plot_pixel_indices,
-    write_pixel_values,
-)
+# Each module lists its own public names in ``__all__``; the package
+# re-exports them and its own list is their union.
+from . import _style, cells, charts, contours, images  # noqa: E402
+from ._style import *  # noqa: E402, F403
+from .cells import *  # noqa: E402, F403
+from .charts import *  # noqa: E402, F403
+from .contours import *  # noqa: E402, F403
+from .images import *  # noqa: E402, F403
 
 __all__ = [
-    "DEPTH_COLORS",
-    "GRID_COLOR",
-    "HIGHLIGHT_COLOR",
-    "INSIDE_COLOR",
-    "PAPER_COLOR",
-    "PIXEL_GRID_COLOR",
-    "SHAPE_COLORS",
-    "UNCROSSED_COLOR",
-    "flatten_artists",
-    "remove_artists",
-    "image_axes",
-    "draw_image_outline",
-    "draw_pixel_grid",
-    "plot_dual_grid",
-    "plot_field",
-    "plot_mask",
-    "plot_pixel_indices",
-    "write_pixel_values",
-    "plot_edge_ids",
-    "plot_cell_cases",
-    "case_colors",
-    "glyph_geometry",
-    "plot_case_glyph",
-    "plot_cell_order",
-    "cell_axes",
-    "side_midpoints",
-    "draw_side_edges",
-    "plot_case_table",
-    "contour_segments",
-    "plot_contours",
-    "plot_vertex_edges",
-    "plot_vertex_table",
-    "paint_rings",
-    "fill_shapes",
-    "fill_bands",
-    "label_rings",
-    "plot_ring_tree",
-    "plot_rule_comparison",
-    "plot_edge_profile",
-    "plot_power_laws",
-    "plot_scaling",
-    "plot_step_times",
-    "plot_convergence",
+    *_style.__all__,
+    *images.__all__,
+    *cells.__all__,
+    *contours.__all__,
+    *charts.__all__,
 ]

@@ -5,12 +5,13 @@ from __future__ import annotations
 import numpy as np
 
 from .._optional import import_optional
+from ..samples import WORKED_EXAMPLE_ISO, worked_example
 
 ipywidgets = import_optional(
     "ipywidgets", extra="notebooks", purpose="marching_squares.widgets (the experiments)"
 )
 
-__all__ = ["Experiment", "iso_slider"]
+__all__ = ["Experiment", "iso_slider", "worked_example_or"]
 
 
 class Experiment:
@@ -129,3 +130,38 @@ def iso_slider(image, start, *, description="iso"):
         readout_format=".2f",
         continuous_update=False,
     )
+
+
+def worked_example_or(image, iso):
+    """The image and iso an experiment starts from: the given pair or the worked example.
+
+    Parameters
+    ----------
+    image : array_like, shape (H, W), or None
+        None for :func:`marching_squares.samples.worked_example`.
+    iso : float or None
+        Required with `image`; with no image, None means
+        :data:`~marching_squares.samples.WORKED_EXAMPLE_ISO`.
+
+    Returns
+    -------
+    image : ndarray of float64
+    iso : float
+
+    Raises
+    ------
+    ValueError
+        If `image` is given without `iso`.
+
+    Examples
+    --------
+    >>> image, iso = worked_example_or(None, None)
+    >>> image.shape, iso
+    ((6, 7), 1.5)
+    """
+    if image is None:
+        image = worked_example()
+        iso = WORKED_EXAMPLE_ISO if iso is None else iso
+    if iso is None:
+        raise ValueError("give iso together with image")
+    return np.asarray(image, dtype=np.float64), float(iso)

@@ -39,9 +39,8 @@ from .. import viz as msp
 from ..reference.edges import oriented_grid_edges
 from ..reference.interpolation import grid_edge_positions
 from ..reference.threshold import threshold
-from ..samples import WORKED_EXAMPLE_ISO, worked_example
 from ..tutorial.gluing_traces import METHODS, scan_trace, successor_trace, trace_rings
-from ._base import Experiment
+from ._base import Experiment, worked_example_or
 
 __all__ = [
     "GluingState",
@@ -80,15 +79,9 @@ class GluingStepper(Experiment):
     _COLORS = {"todo": "0.72", "done": "#1f3f6e", "current": "#e6550d", "last": msp.HIGHLIGHT_COLOR}
 
     def __init__(self, image=None, iso=None, *, step=None, method="scan"):
-        if image is None:
-            image = worked_example()
-            iso = WORKED_EXAMPLE_ISO if iso is None else iso
-        if iso is None:
-            raise ValueError("give iso together with image")
+        self.image, self.iso = worked_example_or(image, iso)
         if method not in METHODS:
             raise ValueError(f"method must be one of {METHODS}, got {method!r}")
-        self.image = np.asarray(image, dtype=np.float64)
-        self.iso = float(iso)
         self.tails, self.heads = oriented_grid_edges(self.image, self.iso)
         ids, dense = np.unique(np.concatenate([self.tails, self.heads]), return_inverse=True)
         #: Dense vertex ids 0..N-1 of each edge's tail and head.
@@ -216,12 +209,8 @@ def gluing_stepper(image=None, iso=None, **kwargs) -> GluingStepper:
 
     Parameters
     ----------
-    image : array_like, optional
-        Default: the worked example.
-    iso : float, optional
-        Needed with `image`.
-    **kwargs
-        ``step`` and ``method`` ("scan" or "successor") shown first.
+    image, iso, **kwargs
+        See :class:`GluingStepper`.
 
     Returns
     -------

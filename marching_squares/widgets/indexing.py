@@ -25,8 +25,7 @@ from .. import viz as msp
 from ..case_table import BOTTOM, LEFT, RIGHT, SIDE_NAMES, TOP
 from ..reference.threshold import threshold
 from ..reference.vertex_ids import cell_side_edge, edge_pixels, vertex_edge_ids
-from ..samples import WORKED_EXAMPLE_ISO, worked_example
-from ._base import Experiment
+from ._base import Experiment, worked_example_or
 
 __all__ = [
     "EdgeIdResult",
@@ -73,15 +72,9 @@ class EdgeIdExplorer(Experiment):
     """
 
     def __init__(self, image=None, iso=None, *, row=1, col=2, side=RIGHT):
-        if image is None:
-            image = worked_example()
-            iso = WORKED_EXAMPLE_ISO if iso is None else iso
-        if iso is None:
-            raise ValueError("give iso together with image")
-        self.image = np.asarray(image, dtype=np.float64)
+        self.image, self.iso = worked_example_or(image, iso)
         if self.image.ndim != 2 or min(self.image.shape) < 2:
             raise ValueError(f"image must be 2-D and at least 2 x 2, got {self.image.shape}")
-        self.iso = float(iso)
         self.inside = threshold(self.image, self.iso)
         self.contours = marching_squares(self.image, self.iso)
         self.vertex_ids = vertex_edge_ids(self.contours)
@@ -281,12 +274,8 @@ def edge_id_explorer(image=None, iso=None, **kwargs) -> EdgeIdExplorer:
 
     Parameters
     ----------
-    image : array_like, optional
-        Default: the worked example.
-    iso : float, optional
-        Needed with `image`.
-    **kwargs
-        ``row``, ``col``, ``side``: the first selection.
+    image, iso, **kwargs
+        See :class:`EdgeIdExplorer`.
 
     Returns
     -------
