@@ -228,7 +228,7 @@ def border_shapes(shape=(60, 90)) -> np.ndarray:
     Raises
     ------
     TypeError, ValueError
-        If `shape` is not a pair of integers of at least 8.
+        See :func:`bunny`.
 
     Examples
     --------
@@ -441,10 +441,12 @@ def bump_radius(iso, width=BUMP_WIDTH) -> float:
     iso : float
         Strictly between 0 and 1.
     width : float, optional
+        Standard deviation of the bump, as in :func:`bump_field`.
 
     Returns
     -------
     float
+        The radius r, in the unit square, at which the bump equals `iso`.
 
     Raises
     ------

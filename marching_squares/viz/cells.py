@@ -73,6 +73,7 @@ def plot_cell_cases(
     Returns
     -------
     list of matplotlib.text.Text
+        One per cell written (cells whose case is in `hide` get none).
 
     Examples
     --------
@@ -618,7 +619,7 @@ def cell_axes(ax, *, origin=(0.0, 0.0), size=1.0, margin=0.35, title=None):
     Returns
     -------
     matplotlib.axes.Axes
-        `ax`, for chaining.
+        `ax`, set up like :func:`~marching_squares.viz.image_axes` but around one cell.
 
     Examples
     --------

@@ -354,14 +354,15 @@ def plot_vertex_edges(ax, contours, *, which=None, color="0.5", linewidth=2.5, *
         Uses :attr:`~marching_squares.Contours.vertex_pixels`.
     which : sequence of int, optional
         Vertex indices to draw; default all.
-    color : color, optional
-    linewidth : float, optional
+    color, linewidth : optional
+        Style of the grid edges.
     **kwargs
         Passed to :class:`~matplotlib.collections.LineCollection`.
 
     Returns
     -------
     matplotlib.collections.LineCollection
+        One segment per vertex drawn.
     """
     ends = _vertex_pixel_centres(contours)
     if which is not None:

@@ -91,14 +91,15 @@ def draw_image_outline(ax, shape, *, color="black", linewidth=1.5, **kwargs):
     ax : matplotlib.axes.Axes
     shape : (int, int)
         Image shape ``(H, W)``.
-    color : color, optional
-    linewidth : float, optional
+    color, linewidth : optional
+        Colour and width of the rectangle's edge.
     **kwargs
         Passed to :class:`~matplotlib.patches.Rectangle`.
 
     Returns
     -------
     matplotlib.patches.Rectangle
+        The unfilled rectangle, added to `ax`.
     """
     height, width = _shape(shape)
     kwargs.setdefault("zorder", 4)
@@ -117,14 +118,15 @@ def draw_pixel_grid(ax, shape, *, color=PIXEL_GRID_COLOR, linewidth=0.8, **kwarg
     ax : matplotlib.axes.Axes
     shape : (int, int)
         Image shape ``(H, W)``.
-    color : color, optional
-    linewidth : float, optional
+    color, linewidth : optional
+        Style of the pixel boundaries.
     **kwargs
         Passed to :class:`~matplotlib.collections.LineCollection`.
 
     Returns
     -------
     matplotlib.collections.LineCollection
+        ``W + 1`` vertical and ``H + 1`` horizontal lines.
     """
     height, width = _shape(shape)
     xs = np.arange(width + 1) - 0.5
@@ -145,15 +147,15 @@ def plot_dual_grid(ax, shape, *, color=GRID_COLOR, linewidth=1.0, linestyle="-",
     ax : matplotlib.axes.Axes
     shape : (int, int)
         Image shape ``(H, W)``; the grid has ``(H - 1) x (W - 1)`` cells.
-    color : color, optional
-    linewidth : float, optional
-    linestyle : str, optional
+    color, linewidth, linestyle : optional
+        Style of the cell sides.
     **kwargs
         Passed to :class:`~matplotlib.collections.LineCollection`.
 
     Returns
     -------
     matplotlib.collections.LineCollection
+        ``W`` vertical and ``H`` horizontal lines through the pixel centres.
     """
     height, width = _shape(shape)
     segments = [((x, 0.0), (x, height - 1.0)) for x in range(width)]
@@ -367,6 +369,7 @@ def plot_pixel_indices(ax, shape, *, fontsize=None, color="0.35", offset=(0.0, 0
     Returns
     -------
     list of matplotlib.text.Text
+        One per pixel, in row-major order.
     """
     height, width = _shape(shape)
     kwargs.setdefault("zorder", 5)
@@ -406,6 +409,7 @@ def write_pixel_values(ax, image, *, fmt="{:.1f}", fontsize=7, color="0.3", zord
     Returns
     -------
     list of matplotlib.text.Text
+        One per pixel, in row-major order.
 
     Examples
     --------
@@ -451,6 +455,7 @@ def plot_edge_ids(ax, shape, *, which=None, fontsize=7.0, color="0.25", **kwargs
     Returns
     -------
     list of matplotlib.text.Text
+        One per id written, in the order of `which`.
 
     Examples
     --------

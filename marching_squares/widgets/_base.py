@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import viz
 from .._optional import import_optional
 from ..samples import WORKED_EXAMPLE_ISO, worked_example
 
@@ -11,7 +12,14 @@ ipywidgets = import_optional(
     "ipywidgets", extra="notebooks", purpose="marching_squares.widgets (the experiments)"
 )
 
-__all__ = ["Experiment", "iso_slider", "worked_example_or"]
+__all__ = [
+    "CirclePanel",
+    "Experiment",
+    "float_slider",
+    "int_slider",
+    "iso_slider",
+    "worked_example_or",
+]
 
 
 class Experiment:
@@ -101,6 +109,62 @@ class Experiment:
         display(self.layout())
 
 
+def float_slider(description, value, low, high, step, *, readout_format=".2f", **kwargs):
+    """A FloatSlider over ``[low, high]`` that reports its value when released.
+
+    Parameters
+    ----------
+    description : str
+        The label in front of the slider.
+    value, low, high, step : float
+        Start, range and step.
+    readout_format : str, optional
+        Format of the number shown next to the slider.
+    **kwargs
+        Passed to :class:`ipywidgets.FloatSlider` (for example ``tooltip``).
+
+    Returns
+    -------
+    ipywidgets.FloatSlider
+
+    Examples
+    --------
+    >>> float_slider("blur", 1.5, 0.0, 4.0, 0.5).value
+    1.5
+    """
+    return ipywidgets.FloatSlider(
+        value=float(value),
+        min=low,
+        max=high,
+        step=step,
+        description=description,
+        readout_format=readout_format,
+        continuous_update=False,
+        **kwargs,
+    )
+
+
+def int_slider(description, value, low, high, step=1, **kwargs):
+    """An IntSlider over ``[low, high]`` that reports its value when released.
+
+    Parameters are those of :func:`float_slider`, in integers.
+
+    Examples
+    --------
+    >>> int_slider("pixels", 16, 8, 48, step=2).value
+    16
+    """
+    return ipywidgets.IntSlider(
+        value=int(value),
+        min=low,
+        max=high,
+        step=step,
+        description=description,
+        continuous_update=False,
+        **kwargs,
+    )
+
+
 def iso_slider(image, start, *, description="iso"):
     """An iso FloatSlider over the finite range of `image`, starting at `start`.
 
@@ -121,15 +185,8 @@ def iso_slider(image, start, *, description="iso"):
     low, high = (float(finite.min()), float(finite.max())) if finite.size else (0.0, 1.0)
     if high <= low:
         high = low + 1.0
-    return ipywidgets.FloatSlider(
-        value=float(np.clip(start, low, high)),
-        min=low,
-        max=high,
-        step=float(10.0 ** np.floor(np.log10((high - low) / 100.0))),
-        description=description,
-        readout_format=".2f",
-        continuous_update=False,
-    )
+    step = float(10.0 ** np.floor(np.log10((high - low) / 100.0)))
+    return float_slider(description, np.clip(start, low, high), low, high, step)
 
 
 def worked_example_or(image, iso):
@@ -165,3 +222,55 @@ def worked_example_or(image, iso):
     if iso is None:
         raise ValueError("give iso together with image")
     return np.asarray(image, dtype=np.float64), float(iso)
+
+
+class CirclePanel:
+    """A sampled image with the true circle, the contour polygon and its vertices over it.
+
+    The left panel of the experiments of notebooks 05 and 11; :meth:`show`
+    updates its artists in place.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    cmap, vmin, vmax
+        Colour map and range of the image.
+    polygon_color : color
+        Colour of the polygon and (unless `vertex_color` is given) its vertices.
+    polygon_width : float
+    vertex_color : color, optional
+    """
+
+    def __init__(self, ax, *, cmap, vmin, vmax, polygon_color, polygon_width, vertex_color=None):
+        self.ax = ax
+        self.image = viz.plot_field(ax, np.zeros((2, 2)), cmap=cmap, vmin=vmin, vmax=vmax)
+        (self.circle,) = ax.plot(
+            [],
+            [],
+            color=viz.HIGHLIGHT_COLOR,
+            linewidth=1.5,
+            linestyle="--",
+            label="true circle",
+            zorder=3,
+        )
+        (self.polygon,) = ax.plot(
+            [], [], color=polygon_color, linewidth=polygon_width, label="polygon", zorder=3.5
+        )
+        self.vertices = ax.scatter(
+            [], [], marker="s", color=vertex_color or polygon_color, zorder=4
+        )
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=2, frameon=False, fontsize=9)
+
+    def show(self, image, centre, radius, vertices, *, vertex_size, samples=200):
+        """Show `image`, the circle (`centre`, `radius`) and the polygon through `vertices`."""
+        size = image.shape[0]
+        self.image.set_data(image)
+        self.image.set_extent((-0.5, size - 0.5, size - 0.5, -0.5))
+        viz.image_axes(self.ax, image.shape)
+        angle = np.linspace(0.0, 2.0 * np.pi, samples)
+        self.circle.set_data(centre[0] + radius * np.cos(angle), centre[1] + radius * np.sin(angle))
+        vertices = np.asarray(vertices, dtype=float).reshape(-1, 2)
+        ring = np.vstack([vertices, vertices[:1]])
+        self.polygon.set_data(ring[:, 0], ring[:, 1])
+        self.vertices.set_offsets(vertices)
+        self.vertices.set_sizes([vertex_size])

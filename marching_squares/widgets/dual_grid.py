@@ -22,7 +22,7 @@ from ..reference.cells import cell_cases
 from ..reference.threshold import threshold
 from ..samples import WORKED_EXAMPLE_ISO, worked_example
 from ..tutorial import plural
-from ._base import Experiment
+from ._base import Experiment, float_slider
 
 __all__ = [
     "DualGridResult",
@@ -95,15 +95,7 @@ class DualGridExplorer(Experiment):
             high = low + 1.0
         start = float(np.clip(WORKED_EXAMPLE_ISO if iso is None else float(iso), low, high))
         controls = {
-            "iso": ipywidgets.FloatSlider(
-                value=start,
-                min=low,
-                max=high,
-                step=0.05,
-                description="iso",
-                readout_format=".2f",
-                continuous_update=False,
-            ),
+            "iso": float_slider("iso", start, low, high, 0.05),
             "show_contour": ipywidgets.Checkbox(value=False, description="show the contour"),
         }
         height, width = self.image.shape

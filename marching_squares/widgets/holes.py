@@ -26,7 +26,7 @@ from .. import marching_squares, viz
 from ..contours import Contours
 from ..samples import GALLERY_ISO, gallery_drawing
 from ..tutorial.nesting import NestingSummary, nesting_summary, shape_levels
-from ._base import Experiment
+from ._base import Experiment, float_slider
 
 __all__ = [
     "NestingResult",
@@ -87,29 +87,13 @@ class NestingExperiment(Experiment):
             raise ValueError(f"image must be 2-D, got shape {self.image.shape}")
         self._fields = {}
         controls = {
-            "iso": ipywidgets.FloatSlider(
-                value=float(iso),
-                min=0.05,
-                max=0.95,
-                step=0.05,
-                description="iso",
-                continuous_update=False,
-                readout_format=".2f",
-            ),
+            "iso": float_slider("iso", iso, 0.05, 0.95, 0.05),
             "by": ipywidgets.ToggleButtons(
                 options=[("colour by shape", "shape"), ("colour by depth", "depth")],
                 value="shape",
                 description="",
             ),
-            "blur": ipywidgets.FloatSlider(
-                value=float(blur),
-                min=0.0,
-                max=4.0,
-                step=0.5,
-                description="blur",
-                continuous_update=False,
-                readout_format=".1f",
-            ),
+            "blur": float_slider("blur", blur, 0.0, 4.0, 0.5, readout_format=".1f"),
         }
         self.figure = Figure(figsize=figsize)
         self.ax = self.figure.add_subplot()

@@ -24,7 +24,7 @@ from .. import marching_squares
 from .. import viz as msp
 from ..samples import BUMP_CENTRE, bump_field, bump_radius
 from ..tutorial.measures import radial_errors
-from ._base import Experiment
+from ._base import CirclePanel, Experiment, float_slider, int_slider
 
 __all__ = [
     "InterpolationResult",
@@ -71,23 +71,9 @@ class InterpolationExplorer(Experiment):
 
     def __init__(self, iso=0.5, interpolate=True, size=16):
         controls = {
-            "iso": ipywidgets.FloatSlider(
-                value=iso,
-                min=0.15,
-                max=0.85,
-                step=0.01,
-                description="iso",
-                continuous_update=False,
-            ),
+            "iso": float_slider("iso", iso, 0.15, 0.85, 0.01),
             "interpolate": ipywidgets.Checkbox(value=bool(interpolate), description="interpolate"),
-            "size": ipywidgets.IntSlider(
-                value=size,
-                min=8,
-                max=48,
-                step=2,
-                description="pixels",
-                continuous_update=False,
-            ),
+            "size": int_slider("pixels", size, 8, 48, step=2),
         }
         figure = self._build_figure()
         super().__init__(controls, figure)
@@ -97,21 +83,16 @@ class InterpolationExplorer(Experiment):
         grid = fig.add_gridspec(1, 2, width_ratios=(1.0, 1.25))
         ax = fig.add_subplot(grid[0])
         err_ax = fig.add_subplot(grid[1])
-        self._image = msp.plot_field(ax, np.zeros((2, 2)), cmap="Greys", vmin=0.0, vmax=1.6)
-        (self._circle,) = ax.plot(
-            [],
-            [],
-            color=msp.HIGHLIGHT_COLOR,
-            linewidth=1.5,
-            linestyle="--",
-            label="true circle",
-            zorder=3,
+        self.panel = CirclePanel(
+            ax,
+            cmap="Greys",
+            vmin=0.0,
+            vmax=1.6,
+            polygon_color=msp.INSIDE_COLOR,
+            polygon_width=2.0,
+            vertex_color="#1f3f6e",
         )
-        (self._polygon,) = ax.plot(
-            [], [], color=msp.INSIDE_COLOR, linewidth=2.0, label="polygon", zorder=3.5
-        )
-        self._vertices = ax.scatter([], [], s=16, marker="s", color="#1f3f6e", zorder=4)
-        ax.legend(loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=2, frameon=False, fontsize=9)
+        self._image, self._polygon = self.panel.image, self.panel.polygon
         (self._other_line,) = err_ax.plot(
             [], [], linestyle="", marker=".", markersize=5, color="0.7"
         )
@@ -161,19 +142,13 @@ class InterpolationExplorer(Experiment):
 
     def draw(self, result):
         size = result.image.shape[0]
-        self._image.set_data(result.image)
-        self._image.set_extent((-0.5, size - 0.5, size - 0.5, -0.5))
-        msp.image_axes(self.axes, result.image.shape)
-        angle = np.linspace(0.0, 2.0 * np.pi, 200)
-        self._circle.set_data(
-            result.centre[0] + result.radius * np.cos(angle),
-            result.centre[1] + result.radius * np.sin(angle),
+        self.panel.show(
+            result.image,
+            result.centre,
+            result.radius,
+            result.contours.vertices,
+            vertex_size=max(4.0, 16.0 * 16 / size),
         )
-        vertices = result.contours.vertices
-        ring = np.vstack([vertices, vertices[:1]]) if len(vertices) else vertices
-        self._polygon.set_data(ring[:, 0], ring[:, 1])
-        self._vertices.set_offsets(vertices if len(vertices) else np.zeros((0, 2)))
-        self._vertices.set_sizes([max(4.0, 16.0 * 16 / size)])
         self._error_line.set_data(result.angles, result.errors)
         self._other_line.set_data(result.other_angles, result.other_errors)
         self._title.set_text(result.text)

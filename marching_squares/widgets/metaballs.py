@@ -25,7 +25,7 @@ from .. import marching_squares, viz
 from ..contours import Contours
 from ..metaballs import DEFAULT_ISO, Metaballs
 from ..tutorial.measures import count_blobs
-from ._base import Experiment
+from ._base import Experiment, float_slider, int_slider
 
 __all__ = [
     "MetaballFrame",
@@ -88,29 +88,9 @@ class MetaballExperiment(Experiment):
         self.dt = float(dt)
         self._cache = {}  # n_balls -> (frame, system)
         controls = {
-            "iso": ipywidgets.FloatSlider(
-                value=DEFAULT_ISO,
-                min=0.2,
-                max=3.0,
-                step=0.05,
-                description="iso",
-                continuous_update=False,
-                readout_format=".2f",
-            ),
-            "n_balls": ipywidgets.IntSlider(
-                value=int(n_balls),
-                min=1,
-                max=16,
-                description="balls",
-                continuous_update=False,
-            ),
-            "frame": ipywidgets.IntSlider(
-                value=0,
-                min=0,
-                max=int(max_frames),
-                description="frame",
-                continuous_update=False,
-            ),
+            "iso": float_slider("iso", DEFAULT_ISO, 0.2, 3.0, 0.05),
+            "n_balls": int_slider("balls", n_balls, 1, 16),
+            "frame": int_slider("frame", 0, 0, int(max_frames)),
         }
         self.play = ipywidgets.Play(
             value=0,

@@ -25,7 +25,7 @@ from .. import marching_squares, viz
 from ..contours import Contours
 from ..samples import BORDER_SHAPES_ISO, border_shapes
 from ..tutorial.measures import contourpy_filled_area
-from ._base import Experiment
+from ._base import Experiment, float_slider
 
 __all__ = [
     "PaddingResult",
@@ -90,15 +90,7 @@ class PaddingExperiment(Experiment):
             "pad": ipywidgets.ToggleButton(
                 value=False, description="pad", tooltip="pad the mask with outside pixels"
             ),
-            "iso": ipywidgets.FloatSlider(
-                value=iso,
-                min=low + step,
-                max=high - step,
-                step=step,
-                description="iso",
-                continuous_update=False,
-                readout_format=".2f",
-            ),
+            "iso": float_slider("iso", iso, low + step, high - step, step),
         }
         self.figure = Figure(figsize=figsize)
         self.ax = self.figure.add_subplot()

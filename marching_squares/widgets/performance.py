@@ -28,7 +28,7 @@ from ..accuracy import (
     convergence,
     sampled_circle,
 )
-from ._base import Experiment
+from ._base import CirclePanel, Experiment, int_slider
 
 __all__ = [
     "AccuracyResult",
@@ -98,14 +98,7 @@ class AccuracyExplorer(Experiment):
             for flag in (True, False)
         }
         controls = {
-            "size": ipywidgets.IntSlider(
-                value=size,
-                min=self.MIN_SIZE,
-                max=self.MAX_SIZE,
-                step=1,
-                description="pixels",
-                continuous_update=False,
-            ),
+            "size": int_slider("pixels", size, self.MIN_SIZE, self.MAX_SIZE),
             "interpolate": ipywidgets.Checkbox(value=bool(interpolate), description="interpolate"),
         }
         super().__init__(controls, self._build_figure())
@@ -115,21 +108,10 @@ class AccuracyExplorer(Experiment):
         grid = fig.add_gridspec(1, 2, width_ratios=(1.0, 1.2))
         ax = fig.add_subplot(grid[0])
         curve_ax = fig.add_subplot(grid[1])
-        self._image = msp.plot_field(ax, np.zeros((2, 2)), cmap="RdBu_r", vmin=-1.0, vmax=1.0)
-        (self._circle,) = ax.plot(
-            [],
-            [],
-            color=msp.HIGHLIGHT_COLOR,
-            linewidth=1.5,
-            linestyle="--",
-            label="true circle",
-            zorder=3,
+        self.panel = CirclePanel(
+            ax, cmap="RdBu_r", vmin=-1.0, vmax=1.0, polygon_color="black", polygon_width=1.5
         )
-        (self._polygon,) = ax.plot(
-            [], [], color="black", linewidth=1.5, label="polygon", zorder=3.5
-        )
-        self._vertices = ax.scatter([], [], s=12, marker="s", color="black", zorder=4)
-        ax.legend(loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=2, frameon=False, fontsize=9)
+        self._image, self._polygon = self.panel.image, self.panel.polygon
         for flag, label, style in ((True, "interpolated", "-"), (False, "midpoints", "--")):
             curve_ax.loglog(
                 self.sizes,
@@ -184,21 +166,16 @@ class AccuracyExplorer(Experiment):
     def draw(self, result):
         circle = result.circle
         size = result.size
-        self._image.set_data(circle.image)
-        self._image.set_extent((-0.5, size - 0.5, size - 0.5, -0.5))
+        self.panel.show(
+            circle.image,
+            circle.centre,
+            circle.radius,
+            result.contours.vertices,
+            vertex_size=max(3.0, 14.0 * 12 / size),
+            samples=240,
+        )
         limit = float(np.abs(circle.image).max())
         self._image.set_clim(-limit, limit)
-        msp.image_axes(self.axes, circle.image.shape)
-        angle = np.linspace(0.0, 2.0 * np.pi, 240)
-        self._circle.set_data(
-            circle.centre[0] + circle.radius * np.cos(angle),
-            circle.centre[1] + circle.radius * np.sin(angle),
-        )
-        vertices = result.contours.vertices
-        ring = np.vstack([vertices, vertices[:1]])
-        self._polygon.set_data(ring[:, 0], ring[:, 1])
-        self._vertices.set_offsets(vertices)
-        self._vertices.set_sizes([max(3.0, 14.0 * 12 / size)])
         index = size - self.MIN_SIZE
         self._marker.set_data([size], [self.curves[result.interpolate][index]])
         self._title.set_text(result.text)

@@ -31,7 +31,7 @@ from matplotlib.figure import Figure
 from .. import marching_squares, viz
 from ..contours import Contours
 from ..saddles import SADDLE_RULES, resolve_saddles
-from ._base import Experiment
+from ._base import Experiment, float_slider
 
 __all__ = [
     "SaddleResult",
@@ -230,15 +230,8 @@ class SaddleExperiment(Experiment):
         low, high = self.iso - span, self.iso + span
 
         def slider(name, value, where):
-            return ipywidgets.FloatSlider(
-                value=value,
-                min=low,
-                max=high,
-                step=span / 40.0,
-                description=name,
-                tooltip=f"value of corner {name} ({where})",
-                continuous_update=False,
-                readout_format=".2f",
+            return float_slider(
+                name, value, low, high, span / 40.0, tooltip=f"value of corner {name} ({where})"
             )
 
         controls = {
