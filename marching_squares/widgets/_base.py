@@ -109,6 +109,19 @@ class Experiment:
         display(self.layout())
 
 
+def _released_slider(slider_class, description, value, low, high, step, options):
+    """A `slider_class` that reports its value only when the handle is released."""
+    return slider_class(
+        value=value,
+        min=low,
+        max=high,
+        step=step,
+        description=description,
+        continuous_update=False,
+        **options,
+    )
+
+
 def float_slider(description, value, low, high, step, *, readout_format=".2f", **kwargs):
     """A FloatSlider over ``[low, high]`` that reports its value when released.
 
@@ -132,15 +145,9 @@ def float_slider(description, value, low, high, step, *, readout_format=".2f", *
     >>> float_slider("blur", 1.5, 0.0, 4.0, 0.5).value
     1.5
     """
-    return ipywidgets.FloatSlider(
-        value=float(value),
-        min=low,
-        max=high,
-        step=step,
-        description=description,
-        readout_format=readout_format,
-        continuous_update=False,
-        **kwargs,
+    kwargs["readout_format"] = readout_format
+    return _released_slider(
+        ipywidgets.FloatSlider, description, float(value), low, high, step, kwargs
     )
 
 
@@ -154,15 +161,7 @@ def int_slider(description, value, low, high, step=1, **kwargs):
     >>> int_slider("pixels", 16, 8, 48, step=2).value
     16
     """
-    return ipywidgets.IntSlider(
-        value=int(value),
-        min=low,
-        max=high,
-        step=step,
-        description=description,
-        continuous_update=False,
-        **kwargs,
-    )
+    return _released_slider(ipywidgets.IntSlider, description, int(value), low, high, step, kwargs)
 
 
 def iso_slider(image, start, *, description="iso"):
