@@ -136,7 +136,7 @@ def successor_trace(tails, heads) -> list[GlueStep]:
     Raises
     ------
     ValueError
-        If a vertex has two outgoing or two incoming edges.
+        As :func:`marching_squares.reference.gluing.successors_from_edges`.
 
     Examples
     --------

@@ -12,14 +12,8 @@ by step, so that a slider can replay them edge by edge:
   (:func:`marching_squares.reference.gluing.successors_from_edges`), one array access
   per edge, so the whole gluing is linear.
 
-=============================  ===================================================
-function                       does
-=============================  ===================================================
-:func:`scan_trace`             the steps of the (corrected) blog method
-:func:`successor_trace`        the steps of the successor-array walk
-:func:`trace_rings`            the rings, as lists of edges, after some steps
-:func:`gluing_stepper`         the experiment (a slider through the steps)
-=============================  ===================================================
+The traces come from :mod:`marching_squares.tutorial.gluing_traces`;
+:func:`gluing_stepper` builds the experiment, a slider through their steps.
 
 The traces loop over the edges in Python on purpose: they replay a method
 for the reader and record what it does at every step.  The library's own
