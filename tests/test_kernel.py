@@ -75,11 +75,11 @@ def test_crossed_cells_and_their_cases_match_a_slow_loop(height, width, seed):
     assert got.tolist() == [r * (width + 2) + c for r, c in crossed]
     np.testing.assert_array_equal(cells.crossed_cases(padded, got), [expected[p] for p in crossed])
     np.testing.assert_array_equal(cells.cases_at(padded, got), [expected[p] for p in crossed])
-    np.testing.assert_array_equal(cells.PackedCases(inside)(), slow_cases(inside, 0.5))
+    np.testing.assert_array_equal(cells.PackedCases(np.pad(inside, 1))(), slow_cases(inside, 0.5))
 
 
 def test_packed_cases_of_a_thin_image_are_empty():
-    assert cells.PackedCases(np.ones((1, 5), bool))().shape == (0, 4)
+    assert cells.PackedCases(np.pad(np.ones((1, 5), bool), 1))().shape == (0, 4)
 
 
 def test_saddle_joins_reads_the_corners_in_order():
@@ -227,7 +227,7 @@ def test_a_result_keeps_no_kernel_temporaries():
     # for each vertex on a pixel centre (here: the border closure).
     on_centre = np.all(c.vertices == np.rint(c.vertices), axis=1).sum()
     assert 0 < on_centre < 3 * 256
-    assert sum(sizes) <= image.size // 8 + 24 * on_centre
+    assert sum(sizes) <= (256 + 2) ** 2 // 8 + 1 + 24 * on_centre
     assert c.vertex_pixels.shape == c.vertices.shape and c.cases.shape == (255, 255)
 
 

@@ -61,7 +61,7 @@ def contour(values, invalid, iso, rule, interpolate, pad, on_step) -> Contours:
     height, width = values.shape
     flat_values = values.reshape(-1)
     inside = padded_inside(values, iso, invalid)
-    cases_of_cells = PackedCases(inside[1:-1, 1:-1].view(bool))
+    cases_of_cells = PackedCases(inside)
     on_step("threshold")
     cells = crossed_cells(inside)
     on_step("crossed cells")

@@ -257,23 +257,25 @@ def saddle_joins(cases, cells, flat_values, invalid, iso, rule, padded_width):
 class PackedCases:
     """The cases of every real cell, computed when first asked for.
 
-    Holds the real (unpadded) mask packed to one bit per pixel, H W / 8
-    bytes, instead of the kernel's padded mask.
+    Holds the padded mask packed to one bit per pixel, about H W / 8 bytes,
+    instead of the kernel's padded mask itself (packing the contiguous
+    padded mask, not its real part, needs no copy).
 
     Examples
     --------
     >>> mask = np.array([[1, 0], [0, 0]], dtype=bool)
-    >>> PackedCases(mask)()
+    >>> PackedCases(np.pad(mask, 1))()
     array([[7]], dtype=uint8)
     """
 
-    def __init__(self, real_inside):
-        self.shape = real_inside.shape
-        self.bits = np.packbits(real_inside, axis=None)
+    def __init__(self, padded_inside):
+        self.padded_shape = padded_inside.shape
+        self.bits = np.packbits(padded_inside, axis=None)
 
     def __call__(self) -> np.ndarray:
-        height, width = self.shape
+        height, width = (n - 2 for n in self.padded_shape)
         if height < 2 or width < 2:
             return np.full((max(height - 1, 0), max(width - 1, 0)), 15, dtype=np.uint8)
-        inside = np.unpackbits(self.bits, count=height * width).reshape(height, width)
-        return strided_cases(inside)[:, :-1]
+        size = self.padded_shape[0] * self.padded_shape[1]
+        padded = np.unpackbits(self.bits, count=size).reshape(self.padded_shape)
+        return strided_cases(padded[1:-1, 1:-1])[:, :-1]
