@@ -17,6 +17,7 @@ __all__ = [
     "successors",
     "ring_of_vertex",
     "signed_areas",
+    "zero_area_rings",
     "reversed_order",
     "lattice_keys",
     "at_inside_pixel",
@@ -117,7 +118,8 @@ def signed_areas(vertices, offsets) -> np.ndarray:
     # sum is below `bound`), then exact arithmetic for the rings within it.
     magnitude = np.add.reduceat(np.abs(forward) + np.abs(backward), starts)
     lengths = np.diff(offsets)[nonempty]
-    bound = (lengths + 8) * _EPS * magnitude
+    # The last term covers products that underflow (rings a few ulps wide).
+    bound = (lengths + 8) * _EPS * magnitude + (lengths + 1) * _UNDERFLOW
     undecided = np.flatnonzero(nonempty)[np.abs(2 * areas[nonempty]) <= bound]
     if undecided.size:
         exact = _exactly_summed(local, offsets, undecided)
@@ -127,6 +129,79 @@ def signed_areas(vertices, offsets) -> np.ndarray:
 
 
 _EPS = float(np.finfo(np.float64).eps)
+#: Above the absolute error of two products that underflow (2 * 2**-1075), with room.
+_UNDERFLOW = 2.0**-1070
+
+
+def zero_area_rings(vertices, offsets) -> np.ndarray:
+    """Which rings have zero area: where :func:`signed_areas` gives 0.0, found cheaply.
+
+    A floating-point filter decides almost every ring: twice the area as a
+    sum of trapezoids, ``(x_i + x_{i+1}) (y_{i+1} - y_i)`` over the edges,
+    with a rigorous bound on its rounding error.  A ring whose sum exceeds
+    the bound has a non-zero area; only the others (slivers, strips of zero
+    width, rings a few ulps wide) are measured by :func:`signed_areas`,
+    exactly.  Empty rings have zero area.
+
+    Parameters
+    ----------
+    vertices : array_like of float, shape (N, 2)
+    offsets : array_like of int, shape (R + 1,)
+
+    Returns
+    -------
+    ndarray of bool, shape (R,)
+
+    Examples
+    --------
+    >>> spike = [[1.75, 2.0], [2.0, 2.0], [2.25, 2.0], [2.0, 2.0]]
+    >>> square = [[0, 0], [1, 0], [1, 1], [0, 1]]
+    >>> zero_area_rings(spike + square, [0, 4, 8, 8]).tolist()
+    [True, False, True]
+    """
+    vertices = np.asarray(vertices, dtype=np.float64).reshape(-1, 2)
+    offsets = np.asarray(offsets, dtype=np.int64)
+    zero = np.ones(offsets.size - 1, dtype=bool)
+    nonempty = np.flatnonzero(offsets[1:] > offsets[:-1])
+    if nonempty.size == 0:
+        return zero
+    twice, bound = _trapezoid_sums(vertices, offsets[nonempty], offsets[nonempty + 1])
+    decided = np.abs(twice) > bound
+    zero[nonempty[decided]] = False
+    undecided = nonempty[~decided]
+    if undecided.size:
+        starts, stops = offsets[undecided], offsets[undecided + 1]
+        lengths = stops - starts
+        picked = np.repeat(starts - np.cumsum(lengths) + lengths, lengths)
+        picked += np.arange(picked.size)
+        local_offsets = np.concatenate([[0], np.cumsum(lengths)])
+        zero[undecided] = signed_areas(vertices[picked], local_offsets) == 0
+    return zero
+
+
+def _trapezoid_sums(vertices, starts, stops):
+    """Twice the signed area of the non-empty rings ``starts[k]:stops[k]``
+    (which follow one another with nothing between them), and a bound on its
+    rounding error.
+
+    Each term ``(x_i + x_{i+1}) (y_{i+1} - y_i)`` is within three roundings
+    of its exact value and the sum of n terms within n - 1 more (relative to
+    the sum of their magnitudes), plus the absolute error of products that
+    underflow; the bound takes twice that.  The terms are computed along the
+    flat array, and only each ring's closing edge is corrected.
+    """
+    x, y = vertices[:, 0], vertices[:, 1]
+    terms = np.empty(len(vertices))
+    np.add(x[:-1], x[1:], out=terms[:-1])
+    terms[:-1] *= y[1:] - y[:-1]
+    last = stops - 1
+    terms[last] = (x[last] + x[starts]) * (y[starts] - y[last])
+    first, ring_terms = starts - starts[0], terms[starts[0] : stops[-1]]
+    twice = np.add.reduceat(ring_terms, first)
+    np.abs(ring_terms, out=ring_terms)
+    magnitude = np.add.reduceat(ring_terms, first)
+    lengths = stops - starts
+    return twice, (lengths + 8) * _EPS * magnitude + (lengths + 1) * _UNDERFLOW
 
 
 def _exactly_summed(local, offsets, rings) -> np.ndarray:

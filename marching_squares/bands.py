@@ -69,7 +69,7 @@ from ._kernel.cleanup import remove_spikes, tidy_rings
 from ._kernel.gluing import glue_cycles
 from ._kernel.pixels import VertexPixels, centre_pixel_pairs
 from ._options import SaddleRule, as_option
-from ._rings import at_inside_pixel, ring_of_vertex, signed_areas, successors
+from ._rings import at_inside_pixel, ring_of_vertex, successors, zero_area_rings
 from ._validation import as_flag, as_image, as_iso, threshold_scalar
 from .contours import Band
 from .reference.cells import cell_cases
@@ -209,9 +209,10 @@ class _Rings:
     the sorted positions of the vertices on the half-integer lattice
     (:func:`_lattice`) and `lattice_key` their keys; `centre_at` and
     `centre_pixels` the positions of the vertices on a pixel centre and
-    their pixel pairs (all a band needs to rebuild ``vertex_pixels``).  A
-    level bounds two bands: from below as it is, from above
-    :meth:`reversed`.
+    their pixel pairs (all a band needs to rebuild ``vertex_pixels``);
+    `zero_area` which rings have zero area (found once per level: a ring
+    and its reversal have it alike).  A level bounds two bands: from below
+    as it is, from above :meth:`reversed`.
     """
 
     __slots__ = (
@@ -222,20 +223,28 @@ class _Rings:
         "lattice_key",
         "centre_at",
         "centre_pixels",
+        "zero_area",
     )
 
-    def __init__(self, source, index, offsets, lattice, lattice_key, centre_at, centre_pixels):
+    def __init__(self, source, index, offsets, lattice, lattice_key, centres, zero_area):
         self.source, self.index, self.offsets = source, index, offsets
         self.lattice, self.lattice_key = lattice, lattice_key
-        self.centre_at, self.centre_pixels = centre_at, centre_pixels
+        self.centre_at, self.centre_pixels = centres
+        self.zero_area = zero_area
 
     @classmethod
     def of(cls, result, width) -> _Rings:
         """The rings of a kernel result (a :class:`~marching_squares.Contours`)."""
         lattice, lattice_key = _lattice(result.vertices, width)
-        centre_at, centre_pixels = centre_pixel_pairs(result)
+        zero_area = zero_area_rings(result.vertices, result.offsets)
         return cls(
-            result.vertices, None, result.offsets, lattice, lattice_key, centre_at, centre_pixels
+            result.vertices,
+            None,
+            result.offsets,
+            lattice,
+            lattice_key,
+            centre_pixel_pairs(result),
+            zero_area,
         )
 
     def reversed(self) -> _Rings:
@@ -249,8 +258,8 @@ class _Rings:
             self.offsets,
             lattice[by_position],
             self.lattice_key[by_position],
-            reverse[self.centre_at],
-            self.centre_pixels,
+            (reverse[self.centre_at], self.centre_pixels),
+            self.zero_area,
         )
 
     def __len__(self) -> int:
@@ -360,7 +369,7 @@ def _lazy_band_cases(values, invalid, low, high):
     return _band_cases(values, invalid, low.iso, high.iso)
 
 
-def _band_of(vertices, offsets, centres, cases, low, high, relinked_from=None) -> Band:
+def _band_of(vertices, offsets, centres, cases, low, high, head_zero, relinked_from=None) -> Band:
     """The Band of the given rings, between the results `low` and `high`.
 
     `centres` are the positions and pixel pairs of its vertices on a pixel
@@ -370,10 +379,11 @@ def _band_of(vertices, offsets, centres, cases, low, high, relinked_from=None) -
     the two levels' vertices can coincide after rounding, which must leave
     no repeated vertex, spike or collapsed ring.  The rings before it are
     one level's rings as the kernel made them, which keep the polygon
-    contract already; of them only those of zero area are dropped.
+    contract already; of them only those of zero area (`head_zero`, one
+    flag per ring) are dropped.
     """
     start = len(vertices) if relinked_from is None else relinked_from
-    keep, offsets = _tidied(vertices, offsets, start)
+    keep, offsets = _tidied(vertices, offsets, start, head_zero)
     if keep is not None:
         position, pairs = centres
         new_position = np.cumsum(keep) - 1
@@ -396,8 +406,9 @@ def _band_of(vertices, offsets, centres, cases, low, high, relinked_from=None) -
     )
 
 
-def _tidied(vertices, offsets, start):
-    """``tidy_rings`` for the rings from vertex `start` on; zero-area rings dropped before.
+def _tidied(vertices, offsets, start, head_zero):
+    """``tidy_rings`` for the rings from vertex `start` on; before it, the
+    rings flagged in `head_zero` dropped.
 
     Returns ``(keep, offsets)`` as :func:`tidy_rings` does (keep None if
     every vertex stays).
@@ -406,7 +417,7 @@ def _tidied(vertices, offsets, start):
     head = offsets[: first + 1]
     head_counts = np.diff(head)
     # Zero-area rings (strips along missing pixels, slits of at-iso pixels).
-    head_counts[signed_areas(vertices[:start], head) == 0] = 0
+    head_counts[head_zero] = 0
     head_keep = np.repeat(head_counts > 0, np.diff(head))
     tail_keep, tail_counts = None, np.diff(offsets[first:])
     if start < len(vertices):
@@ -454,7 +465,8 @@ def _band(values, invalid, low, high, below, above) -> Band:
             np.concatenate([below.centre_at, above.centre_at + n_low]),
             np.concatenate([below.centre_pixels, above.centre_pixels]),
         )
-        return _band_of(vertices, offsets, centres, cases, low, high)
+        head_zero = np.concatenate([below.zero_area, above.zero_area])
+        return _band_of(vertices, offsets, centres, cases, low, high, head_zero)
     inside = _AboveLevel(values, invalid, lower), _AboveLevel(values, invalid, upper)
     sides = (
         _Side(below, below.lattice[shared_below], below.lattice_key[shared_below]),
@@ -462,7 +474,8 @@ def _band(values, invalid, low, high, below, above) -> Band:
     )
     vertices, offsets, centres = _relinked_rings(sides, inside)
     relinked_from = sides[0].kept_count + sides[1].kept_count
-    return _band_of(vertices, offsets, centres, cases, low, high, relinked_from)
+    head_zero = np.concatenate([side.rings.zero_area[~side.touched] for side in sides])
+    return _band_of(vertices, offsets, centres, cases, low, high, head_zero, relinked_from)
 
 
 class _Side:

@@ -13,7 +13,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from marching_squares._rings import signed_areas
+from marching_squares._rings import signed_areas, zero_area_rings
 
 
 def rational_area(ring):
@@ -56,3 +56,77 @@ def test_rings_on_the_half_integer_lattice_need_no_rational_arithmetic():
     square = np.array([[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]])
     areas = signed_areas(np.concatenate([strip, square]), [0, 4, 8])
     assert areas.tolist() == [0.0, 4.0]
+
+
+# zero_area_rings: the cheap test for zero area that bands use on every ring.
+
+
+def zero_by_oracle(rings):
+    return [float(rational_area(ring)) == 0.0 for ring in rings]
+
+
+def flat(rings):
+    vertices = np.array([point for ring in rings for point in ring], dtype=np.float64)
+    offsets = np.cumsum([0] + [len(ring) for ring in rings])
+    return vertices.reshape(-1, 2), offsets
+
+
+@st.composite
+def near_degenerate_rings(draw):
+    """A ring with every vertex on one segment (zero area: strips, spikes with
+    interpolated tips), then perhaps one vertex moved a few ulps off it."""
+    x0, y0, x1, y1 = (draw(coordinates) for _ in range(4))
+    fractions = draw(st.lists(st.floats(0, 1), min_size=2, max_size=6))
+    ring = [(x0, y0), (x1, y1)]
+    ring += [(x0 + t * (x1 - x0), y0 + t * (y1 - y0)) for t in fractions]
+    ring = [ring[i] for i in draw(st.permutations(range(len(ring))))]
+    moved, ulps = draw(st.integers(0, len(ring) - 1)), draw(st.integers(-2, 2))
+    x, y = ring[moved]
+    for _ in range(abs(ulps)):
+        y = float(np.nextafter(y, np.inf if ulps > 0 else -np.inf))
+    ring[moved] = (x, y)
+    return ring
+
+
+@settings(max_examples=100, deadline=None, derandomize=True)
+@given(st.lists(near_degenerate_rings(), min_size=1, max_size=3))
+def test_fuzz_zero_area_rings_agrees_with_rational_arithmetic(rings):
+    vertices, offsets = flat(rings)
+    assert zero_area_rings(vertices, offsets).tolist() == zero_by_oracle(rings)
+    # The same as signed_areas says, the definition the exporters use.
+    assert (
+        zero_area_rings(vertices, offsets).tolist()
+        == (signed_areas(vertices, offsets) == 0).tolist()
+    )
+
+
+def test_zero_area_rings_finds_spikes_with_interpolated_tips():
+    spike = [(1.75, 2.0), (2.0, 2.0), (2.25, 2.0), (2.0, 2.0)]  # no vertex off the lattice test
+    strip = [(0.5, 1.0), (1.0, 1.0), (1.5, 1.0), (1.0, 1.0)]
+    sliver = [(0.0, 0.0), (3.0, 3.0), (1.0, 1.0 + 2.0**-40)]
+    vertices, offsets = flat([spike, strip, sliver])
+    assert zero_area_rings(vertices, offsets).tolist() == [True, True, False]
+
+
+def test_zero_area_rings_of_empty_rings_and_tiny_rings():
+    tiny = 2.0**-530  # products underflow to subnormals; the area is 2**-1061
+    ring = [(0.0, 0.0), (tiny, 0.0), (0.0, tiny)]
+    vertices, offsets = flat([ring])
+    offsets = np.concatenate([[0], offsets])  # an empty ring first
+    assert zero_area_rings(vertices, offsets).tolist() == [True, False]
+
+
+@settings(max_examples=200, deadline=None, derandomize=True)
+@given(
+    st.lists(st.tuples(st.integers(-3, 3), st.integers(-3, 3)), min_size=3, max_size=8),
+    st.integers(520, 540),
+)
+def test_fuzz_signed_areas_of_rings_whose_products_underflow(steps, exponent):
+    # A ring so small that its products underflow (subnormal or zero), and
+    # the sign must still be the exact one.
+    unit = 2.0**-exponent
+    ring = [(dx * unit, dy * unit) for dx, dy in steps]
+    vertices, offsets = flat([ring])
+    exact = float(rational_area(ring))
+    assert sign(signed_areas(vertices, offsets)[0]) == sign(exact)
+    assert zero_area_rings(vertices, offsets).tolist() == [exact == 0.0]
