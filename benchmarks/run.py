@@ -127,6 +127,33 @@ def _load_ours_nesting():
     return run
 
 
+def _load_ours_dask(threads: int) -> Callable[[], Callable]:
+    def load():
+        import dask
+        import dask.array as da
+
+        function = importlib.import_module("marching_squares").marching_squares
+
+        def run(image, iso):
+            # Four chunks a side: 16 tiles, eight a thread, so both keep busy.
+            lazy = da.from_array(image, chunks=dask_chunk_side(image.shape, threads))
+            with dask.config.set(scheduler="threads", num_workers=threads):
+                return function(lazy, iso, saddle="mean")
+
+        return run
+
+    return load
+
+
+def dask_chunk_side(shape, threads: int) -> int:
+    """The chunk side of the dask tool: ``2 * threads`` chunks along the longer side.
+
+    >>> dask_chunk_side((4096, 4096), 2)
+    1024
+    """
+    return max(2, -(-max(shape) // (2 * threads)))
+
+
 def _count_ours(result):
     return len(result), int(result.vertices.shape[0])
 
@@ -434,6 +461,15 @@ def make_tools(threads: int, blog_max_size: int) -> list[Tool]:
             _count_contourpy,
         ),
         Tool(
+            "ours-dask-threaded",
+            "marching_squares(dask.array.from_array(image, "
+            f"chunks=ceil(side / {2 * threads})), iso) in "
+            f'dask.config.set(scheduler="threads", num_workers={threads})',
+            "ours",
+            _load_ours_dask(threads),
+            _count_ours,
+        ),
+        Tool(
             "blog",
             "marching_squares.tutorial.blog.blog_marching_squares(image, iso)",
             "blog",
@@ -708,6 +744,7 @@ TOOL_COLOURS = {
     "contourpy-serial-filled": "#e377c2",
     "contourpy-threaded-lines": "#ff7f0e",
     "contourpy-threaded-filled": "#d62728",
+    "ours-dask-threaded": "#006400",
     "blog": "black",
     "floor": "0.5",
     f"isolines-{LEVEL_COUNT}": "#2ca02c",
@@ -967,7 +1004,12 @@ PLOT_PANELS = (
     ("serial peers", ("ours-mean", "skimage", "contourpy-serial-lines", "contourpy-serial-filled")),
     (
         "threaded contourpy",
-        ("ours-mean", "contourpy-threaded-lines", "contourpy-threaded-filled"),
+        (
+            "ours-mean",
+            "ours-dask-threaded",
+            "contourpy-threaded-lines",
+            "contourpy-threaded-filled",
+        ),
     ),
     (
         f"{LEVEL_COUNT} levels",

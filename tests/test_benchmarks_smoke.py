@@ -42,6 +42,7 @@ EXPECTED_TOOLS = [
     "contourpy-serial-filled",
     "contourpy-threaded-lines",
     "contourpy-threaded-filled",
+    "ours-dask-threaded",
     "blog",
     "floor",
     # Many levels in one call (the ratios of issue 12) ...
