@@ -7,7 +7,7 @@ computed in NumPy instead.  Each number becomes an integer ``k`` and a count of 
 table and laid out in a fixed-width row of bytes, the bytes a number does not use (leading
 zeros, an absent sign) set to NUL.  The structure around the numbers (brackets,
 separators) takes other columns of the same rows, and deleting the NUL bytes of the whole
-array (:meth:`bytes.translate`) leaves the text.  The decimals are written as the digits
+array leaves the text.  The decimals are written as the digits
 of ``10**d + (k mod 10**d)`` whose leading 1 the table shows as the decimal point.
 
 Two ways of choosing ``k`` and ``d``:
@@ -24,7 +24,10 @@ Two ways of choosing ``k`` and ``d``:
 
 Either way trailing zeros are dropped (``2.5``, ``3``) and there is no exponent.  Numbers
 outside the fast path (magnitude below 0.01 with 17 digits, or from 1e15 on) are written
-by Python's ``repr`` (which may use an exponent, valid in JSON and in SVG).
+by Python's ``repr`` (which may use an exponent, valid in JSON and in SVG): their rows
+hold one marker byte instead (rows as wide as the longest repr would triple the bytes of
+every row for a single small number), and their texts are spliced in at the markers once
+the text is decoded.
 """
 
 from __future__ import annotations
@@ -34,12 +37,17 @@ import numpy as np
 from ._exact import two_product
 
 _EXACT_INTEGERS = 2.0**53
-_SLOW_WIDTH = 24  # the longest repr of a float64
 _NUL = 0  # the filler byte, deleted at the end
+_MARKER = 1  # where the text of a number outside the fast path goes
+_MARKER_TEXT = chr(_MARKER)
 _POW10 = 10 ** np.arange(19, dtype=np.uint64)
 #: Powers of ten, exact in float64 up to 1e22.
 _POW10_FLOAT = 10.0 ** np.arange(23)
 _TEN_THOUSAND = np.uint64(10000)
+_LOG10_2 = 0.30102999566398120
+#: Powers of ten 10**-6 .. 10**16 as floats, for the exponents of the fast path's range.
+_POW10_SIGNED_FROM = -6
+_POW10_SIGNED = 10.0 ** np.arange(-6, 17, dtype=np.float64)
 _LEADING, _UNITS, _POINT = 1, 2, 3  # the kinds of digit groups, besides 0 (plain)
 
 
@@ -94,20 +102,21 @@ def _strip_zeros(k: np.ndarray, d: np.ndarray) -> None:
             where = where[(d[where] >= step) & (rest - (rest // power) * power == 0)]
 
 
-def _digit_groups(values: np.ndarray, groups: int, first_kind: int) -> np.ndarray:
+def _digit_groups(values: np.ndarray, groups: int, first_kind: int, out=None) -> np.ndarray:
     """The digits of unsigned integers in `groups` groups of four bytes (uint32).
 
     Leading zeros are NUL; the first nonzero group is of `first_kind` (see
-    :func:`_group_text`), and with ``_UNITS`` a zero integer shows "0".
+    :func:`_group_text`), and with ``_UNITS`` a zero integer shows "0".  Written
+    into `out` (shape (n, groups), uint32) when given.
     """
     rest = values.astype(np.uint64)
     columns = []
     for _ in range(groups):
         quotient = rest // _TEN_THOUSAND
-        columns.append((rest - quotient * _TEN_THOUSAND).astype(np.intp))
+        columns.append((rest - quotient * _TEN_THOUSAND).view(np.intp))
         rest = quotient
     columns.reverse()
-    out = np.empty((values.size, groups), dtype=np.uint32)
+    out = np.empty((values.size, groups), dtype=np.uint32) if out is None else out
     leading = None
     for number, group in enumerate(columns):
         kind = _LEADING if first_kind == _UNITS and number < groups - 1 else first_kind
@@ -135,6 +144,19 @@ def _rounded_scaled(magnitude: np.ndarray, decimals: np.ndarray) -> np.ndarray:
     return whole.astype(np.int64) + np.rint((product - whole) + error).astype(np.int64)
 
 
+def _decimal_exponent(positive: np.ndarray) -> np.ndarray:
+    """``floor(log10(x))`` of positive normal floats, give or take one near a power of ten.
+
+    From the binary exponent ``e`` (``2**e <= x < 2**(e + 1)``): ``floor(e log10 2)``
+    is the decimal exponent or one less, decided by a comparison with a power of ten.
+    (Many times faster than ``numpy.log10``; powers below 1 are rounded, so the result
+    can be one off for x within an ulp of a power of ten.)
+    """
+    binary = (positive.view(np.int64) >> 52) - 1023
+    lower = np.floor(binary * _LOG10_2).astype(np.int64)
+    return lower + (positive >= _POW10_SIGNED[lower + 1 - _POW10_SIGNED_FROM])
+
+
 def _shortest_decimals(values: np.ndarray):
     """``(k, d, fast)``: the shortest decimal of each value that parses back to it.
 
@@ -147,12 +169,14 @@ def _shortest_decimals(values: np.ndarray):
     magnitude = np.abs(values)
     in_range = (magnitude >= 1e-5) & (magnitude < 1e15)
     safe = np.where(in_range, magnitude, 1.0)
-    d = 16 - np.floor(np.log10(safe)).astype(np.int64)
+    d = 16 - _decimal_exponent(safe)
     k = _rounded_scaled(safe, d)
-    # log10 may round up just below a power of ten: then one digit is missing.
-    short = np.flatnonzero(k < 10**16)
-    d[short] += 1
-    k[short] = _rounded_scaled(safe[short], d[short])
+    # The exponent may be one off near a power of ten: then k has a digit too few or
+    # too many (not both: one correction suffices).
+    for off, wrong in ((1, k < 10**16), (-1, k >= 10**17)):
+        where = np.flatnonzero(wrong)
+        d[where] += off
+        k[where] = _rounded_scaled(safe[where], d[where])
     k17, d17 = k.astype(np.uint64), d
     k = k17
     for fewer in (1, 2):  # 16 digits, then 15 (which wins where both parse back)
@@ -169,67 +193,96 @@ def _shortest_decimals(values: np.ndarray):
 def number_width(values, precision=None) -> tuple:
     """The decimal parts of `values` and the width of their rows: ``(parts, width)``."""
     values = np.asarray(values, dtype=np.float64).reshape(-1)
-    # Whole numbers (one coordinate of most marching squares vertices) are their own k.
+    # Whole numbers (one coordinate of most marching squares vertices) are their own
+    # integer part, without decimals; only the others are taken apart.
     magnitude = np.abs(values)
     whole = (magnitude == np.floor(magnitude)) & (magnitude < _EXACT_INTEGERS)
-    k = np.where(whole, magnitude, 0.0).astype(np.uint64)
-    d = np.zeros(values.size, dtype=np.int64)
+    integer = np.where(whole, magnitude, 0.0).astype(np.uint64)
+    marked = np.zeros(values.size, dtype=np.uint64)
     fast = whole.copy()
     rest = np.flatnonzero(~whole)
+    most_decimals = 0
     if rest.size:
-        decimals = _shortest_decimals if precision is None else _fixed_decimals
-        k_rest, d_rest, fast_rest = decimals(
-            values[rest], *(() if precision is None else (precision,))
+        integer[rest], marked[rest], fast[rest], most_decimals = _integer_and_fraction(
+            values[rest], precision
         )
-        _strip_zeros(k_rest, d_rest)
-        k[rest], d[rest], fast[rest] = k_rest, d_rest, fast_rest
-    fast &= d <= 18  # the marked fraction 10**d + decimals must fit in uint64
-    d[~fast] = 0
-    power = _POW10[d]
-    integer = k // power
-    # The decimals behind a marker 1, which becomes the decimal point.
-    marked = np.where(d > 0, power + (k - integer * power), 0)
     int_groups = -(-len(str(int(integer.max(initial=0)))) // 4)
-    fraction_groups = -(-(int(d.max(initial=0)) + 1) // 4) if d.any() else 0
+    fraction_groups = -(-(most_decimals + 1) // 4) if most_decimals else 0
     slow = np.flatnonzero(~fast)
     # A sign column only where some number needs one.
-    sign = int(((values < 0) & ((integer > 0) | (marked > 0))).any())
-    width = sign + 4 * (int_groups + fraction_groups) + (_SLOW_WIDTH if slow.size else 0)
+    negative = values < 0
+    sign = int(negative.any() and (negative & ((integer > 0) | (marked > 0))).any())
+    width = sign + 4 * (int_groups + fraction_groups) + (1 if slow.size else 0)
     parts = (values, precision, integer, marked, slow, sign, int_groups, fraction_groups)
     return parts, width
 
 
-def write_numbers(out: np.ndarray, parts) -> None:
-    """Write the numbers of :func:`number_width` into the columns `out` (n, width)."""
+def _integer_and_fraction(values, precision):
+    """``(integer, marked, fast, most_decimals)`` of numbers that are not whole.
+
+    `marked` is ``10**d`` plus the `d` decimals (its leading 1 becomes the decimal
+    point), 0 for a number without decimals; numbers outside the fast path are 0 and 0.
+    """
+    if precision is None:
+        k, d, fast = _shortest_decimals(values)
+    else:
+        k, d, fast = _fixed_decimals(values, precision)
+    _strip_zeros(k, d)
+    fast &= d <= 18  # the marked fraction 10**d + decimals must fit in uint64
+    d[~fast], k[~fast] = 0, 0  # written by repr: their digits take no columns
+    power = _POW10[d]
+    integer = k // power
+    marked = np.where(d > 0, power + (k - integer * power), 0)
+    return integer, marked, fast, int(d.max(initial=0))
+
+
+def write_numbers(out: np.ndarray, parts) -> tuple[np.ndarray, list[str]]:
+    """Write the numbers of :func:`number_width` into the columns `out` (n, width).
+
+    Returns the rows of the numbers outside the fast path and their texts: the rows
+    hold a marker byte (``"\\x01"``) where :func:`splice_slow` puts the texts.
+    """
     values, precision, integer, marked, slow, sign, int_groups, fraction_groups = parts
-    n, int_width = values.size, 4 * int_groups
+    n, groups = values.size, int_groups + fraction_groups
     if sign:
         negative = (values < 0) & ((integer > 0) | (marked > 0))
         out[:, 0] = np.where(negative, ord("-"), _NUL)
-    digits = _digit_groups(integer, int_groups, _UNITS)
-    out[:, sign : sign + int_width] = digits.view(np.uint8).reshape(n, int_width)
+    # The digit groups of each number side by side, copied into `out` as one item a row.
+    digits = np.empty((n, groups), dtype=np.uint32)
+    _digit_groups(integer, int_groups, _UNITS, digits[:, :int_groups])
     if fraction_groups:
-        # Only numbers with decimals (about half of marching squares coordinates).
-        end = sign + int_width + 4 * fraction_groups
-        fraction_bytes = out[:, sign + int_width : end]
-        with_decimals = np.flatnonzero(marked)
-        if with_decimals.size < n:
-            fraction_bytes[...] = _NUL
-        digits = _digit_groups(marked[with_decimals], fraction_groups, _POINT)
-        fraction_bytes[with_decimals] = digits.view(np.uint8).reshape(-1, 4 * fraction_groups)
-    if slow.size:
-        _write_slowly(out, slow, values, precision)
+        # A number without decimals (marked 0) gets NUL groups.
+        _digit_groups(marked, fraction_groups, _POINT, digits[:, int_groups:])
+    row_item = f"V{4 * groups}"
+    out[:, sign : sign + 4 * groups].view(row_item)[:, 0] = digits.view(row_item)[:, 0]
+    if not slow.size:
+        return slow, []
+    out[:, -1] = _NUL
+    out[slow] = _NUL
+    out[slow, -1] = _MARKER
+    return slow, _slow_texts(values[slow], precision)
 
 
-def _write_slowly(out, where, values, precision) -> None:
+def _slow_texts(values, precision) -> list[str]:
     """The numbers outside the fast path, through Python's repr."""
-    exact = values[where] if precision is None else round_decimals(values[where], precision)
+    exact = values if precision is None else round_decimals(values, precision)
     texts = [repr(value) for value in exact.tolist()]
-    texts = [text[:-2] if text.endswith(".0") else text for text in texts]
-    out[:, -_SLOW_WIDTH:] = _NUL
-    out[where] = _NUL
-    encoded = np.array(texts, dtype=f"S{_SLOW_WIDTH}")
-    out[where, -_SLOW_WIDTH:] = encoded.view(np.uint8).reshape(where.size, _SLOW_WIDTH)
+    return [text[:-2] if text.endswith(".0") else text for text in texts]
+
+
+def splice_slow(text: str, texts: list[str]) -> str:
+    """`text` with its marker bytes replaced by `texts`, in order."""
+    if not texts:
+        return text
+    pieces = text.split(_MARKER_TEXT)
+    spliced = [""] * (2 * len(pieces) - 1)
+    spliced[::2], spliced[1::2] = pieces, texts
+    return "".join(spliced)
+
+
+def _without_nul(out: np.ndarray) -> str:
+    """The text of the rows of bytes `out` with every NUL byte left out."""
+    return out.tobytes().translate(None, b"\0").decode("ascii")
 
 
 def token_table(tokens) -> np.ndarray:
@@ -262,9 +315,9 @@ def numbers_text(values, precision=None, separator=" ") -> str:
     parts, width = number_width(values, precision)
     ending = token_table([separator])
     out = np.empty((len(parts[0]), width + ending.shape[1]), dtype=np.uint8)
-    write_numbers(out[:, :width], parts)
     out[:, width:] = ending[0]
-    return out.tobytes().translate(None, b"\0").decode("ascii")
+    _, texts = write_numbers(out[:, :width], parts)
+    return splice_slow(_without_nul(out), texts)
 
 
 def pair_text(points, precision, prefix, middle, suffix, *, head="", tail="", chunk=1 << 17) -> str:
@@ -303,10 +356,14 @@ def pair_text(points, precision, prefix, middle, suffix, *, head="", tail="", ch
             buffer = np.empty((stop - start) * widths[-1], dtype=np.uint8)
         out = buffer[: (stop - start) * widths[-1]].reshape(stop - start, widths[-1])
         out[:, : widths[1]] = _token_rows(before, prefix[1][start:stop])
-        write_numbers(out[:, widths[1] : widths[2]], xs)
+        x_slow, x_texts = write_numbers(out[:, widths[1] : widths[2]], xs)
         out[:, widths[2] : widths[3]] = between[0]
-        write_numbers(out[:, widths[3] : widths[4]], ys)
+        y_slow, y_texts = write_numbers(out[:, widths[3] : widths[4]], ys)
         out[:, widths[4] :] = _token_rows(after, suffix[1][start:stop])
-        pieces.append(out.tobytes().translate(None, b"\0").decode("ascii"))
+        # The markers come row by row, x before y.
+        order = np.argsort(np.concatenate([2 * x_slow, 2 * y_slow + 1]), kind="stable")
+        both = x_texts + y_texts
+        texts = [both[i] for i in order.tolist()]
+        pieces.append(splice_slow(_without_nul(out), texts))
     pieces.append(tail)
     return "".join(pieces)

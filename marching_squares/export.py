@@ -59,7 +59,14 @@ import numpy as np
 from ._decimal_text import pair_text, round_decimals
 from ._optional import import_optional, install_hint
 from ._options import PixelAnchor, as_option
-from ._rings import lattice_keys, require_closed, reversed_order, ring_of_vertex, signed_areas
+from ._rings import (
+    lattice_keys,
+    require_closed,
+    reversed_order,
+    ring_of_vertex,
+    signed_areas,
+    zero_area_rings,
+)
 from .hierarchy import hierarchy_of, shape_index
 
 __all__ = [
@@ -124,7 +131,7 @@ def _shape_layout(contours):
     outers, shape = shape_index(parents, depth)
     count = len(parents)
     offsets = np.asarray(contours.offsets)
-    nonzero = signed_areas(_pixel_positions(contours), offsets) != 0
+    nonzero = ~zero_area_rings(_pixel_positions(contours), offsets)
     shape_alive = nonzero[outers]
     kept = np.flatnonzero(nonzero & shape_alive[shape]) if count else np.zeros(0, np.int64)
     renumber = np.cumsum(shape_alive) - 1
@@ -155,7 +162,12 @@ def _dirty_shapes(contours, ring_order, ring_shape, n_shapes) -> np.ndarray:
     if getattr(contours, "upper", None) is not None:
         candidates, keys = np.arange(len(positions)), _as_complex(positions)
     else:
-        candidates, keys = lattice_keys(positions, contours.shape[1])
+        # Both coordinates multiples of 1/2: a cheap test first, lattice_keys on the few.
+        doubled = 2.0 * positions
+        halves = doubled == np.floor(doubled)
+        candidates = np.flatnonzero(halves[:, 0] & halves[:, 1])
+        on_lattice, keys = lattice_keys(positions[candidates], contours.shape[1])
+        candidates = candidates[on_lattice]
     if candidates.size < 2:
         return dirty
     order = np.argsort(keys, kind="stable")
@@ -404,7 +416,9 @@ def _valid_rings(contours):
         lengths = np.diff(np.asarray(contours.offsets))[ring_order]
         ring_offsets = np.concatenate([[0], np.cumsum(lengths)])
         polygon_offsets = np.concatenate([[0], np.cumsum(np.bincount(ring_shape))])
-        coords = np.asarray(contours.vertices)[vertex_order]
+        coords = np.asarray(contours.vertices)
+        if ring_order.size != len(contours) or (ring_order[1:] < ring_order[:-1]).any():
+            coords = coords[vertex_order]  # else every ring is kept, in its own order
         return coords, ring_offsets, polygon_offsets, True
     shapely = _import_shapely()
     parts = shapely.get_parts(to_shapely(contours))
@@ -504,18 +518,20 @@ def _rounded_polygons(coords, ring_offsets, polygon_offsets, precision):
 
     Consecutive positions that became equal are merged; a ring left with fewer than
     three distinct positions or with zero area is dropped, an exterior with its holes.
+    Returns the coordinates, ring and polygon offsets and the signed area of each ring.
     """
     coords = round_decimals(coords, precision)
     coords, ring_offsets = _without_repeats(
         coords, ring_offsets, np.ones(ring_offsets.size - 1, dtype=bool)
     )
     polygon_of_ring = ring_of_vertex(polygon_offsets)
-    keep = (np.diff(ring_offsets) >= 3) & (signed_areas(coords, ring_offsets) != 0)
+    areas = signed_areas(coords, ring_offsets)
+    keep = (np.diff(ring_offsets) >= 3) & (areas != 0)
     keep &= keep[polygon_offsets[:-1]][polygon_of_ring]
     coords, ring_offsets = _select_rings(coords, ring_offsets, keep)
     rings_per_polygon = np.bincount(polygon_of_ring[keep], minlength=polygon_offsets.size - 1)
     rings_per_polygon = rings_per_polygon[rings_per_polygon > 0]
-    return coords, ring_offsets, np.concatenate([[0], np.cumsum(rings_per_polygon)])
+    return coords, ring_offsets, np.concatenate([[0], np.cumsum(rings_per_polygon)]), areas[keep]
 
 
 def _polygon_arrays(contours, transform, precision, pixel_anchor):
@@ -535,11 +551,12 @@ def _polygon_arrays(contours, transform, precision, pixel_anchor):
             coords = _as_pairs(_as_complex(coords)[reversed_order(ring_offsets)])
         return coords, ring_offsets, polygon_offsets
     if precision is not None:
-        coords, ring_offsets, polygon_offsets = _rounded_polygons(
+        coords, ring_offsets, polygon_offsets, areas = _rounded_polygons(
             coords, ring_offsets, polygon_offsets, precision
         )
+    else:
+        areas = signed_areas(coords, ring_offsets)
     # Orient: exteriors (first ring of each polygon) positive, holes negative.
-    areas = signed_areas(coords, ring_offsets)
     is_exterior = np.zeros(ring_offsets.size - 1, dtype=bool)
     is_exterior[polygon_offsets[:-1]] = True
     flip = np.where(is_exterior, areas < 0, areas > 0)

@@ -21,7 +21,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from marching_squares import marching_squares
-from marching_squares._decimal_text import numbers_text, round_decimals
+from marching_squares._decimal_text import numbers_text, pair_text, round_decimals
 from marching_squares.export import (
     _rounded_polygons,
     dumps_geojson,
@@ -437,15 +437,21 @@ def test_rounding_drops_a_ring_that_collapses_with_its_holes():
     hole = [[2, 0.1], [3, 0.9], [4, 0.1]]
     second = [[20, 0], [21, 0], [21, 1]]
     coords = np.array(exterior + hole + second, dtype=float)
-    rounded, rings, polygons = _rounded_polygons(
+    rounded, rings, polygons, areas = _rounded_polygons(
         coords, np.array([0, 4, 7, 10]), np.array([0, 2, 3]), 0
     )
     np.testing.assert_array_equal(rounded, second)
     assert rings.tolist() == [0, 3] and polygons.tolist() == [0, 1]
-    rounded, rings, polygons = _rounded_polygons(
+    assert areas.tolist() == pytest.approx(
+        [shoelace(rounded[a:b]) for a, b in zip(rings[:-1], rings[1:], strict=True)]
+    )
+    rounded, rings, polygons, areas = _rounded_polygons(
         coords, np.array([0, 4, 7, 10]), np.array([0, 2, 3]), 1
     )
     assert rings.tolist() == [0, 4, 7, 10] and polygons.tolist() == [0, 2, 3]
+    assert areas.tolist() == pytest.approx(
+        [shoelace(rounded[a:b]) for a, b in zip(rings[:-1], rings[1:], strict=True)]
+    )
 
 
 @pytest.mark.parametrize("seed", range(3))
@@ -525,6 +531,31 @@ def test_fixed_number_text_is_the_rounded_value(values, precision):
     for text in texts:
         decimals = text.partition(".")[2]
         assert len(decimals) <= precision and not decimals.endswith("0")
+
+
+def test_number_text_next_to_powers_of_ten():
+    # The decimal exponent is found from the binary one: one off at these, then corrected.
+    powers = 10.0 ** np.arange(-6, 17)
+    values = np.concatenate([powers, np.nextafter(powers, 0), np.nextafter(powers, np.inf)])
+    texts = numbers_text(np.concatenate([values, -values])).split()
+    assert [float(text) for text in texts] == np.concatenate([values, -values]).tolist()
+    for text, value in zip(texts, values.tolist(), strict=False):
+        assert significant_digits(text) <= significant_digits(repr(value)) + 1
+
+
+point_values = st.one_of(finite, st.sampled_from([0.5, 1e-7, -3e-300, 1e20, 2.0**60, 0.00175]))
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.lists(st.tuples(point_values, point_values), min_size=1, max_size=30))
+def test_point_text_keeps_every_number_in_place(points):
+    # Numbers outside the fast path (repr) are spliced in at their markers, x before y.
+    points = np.array(points, dtype=float).reshape(-1, 2)
+    first = np.ones(len(points), dtype=np.intp)
+    first[0] = 0
+    after = (["]"], np.zeros(len(points), dtype=np.intp))
+    text = pair_text(points, None, (["[", ",["], first), ",", after, head="[", tail="]")
+    assert json.loads(text) == (points + 0.0).tolist()
 
 
 def test_number_text_of_grid_values_and_pixel_coordinates():
