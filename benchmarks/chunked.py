@@ -6,14 +6,24 @@ Run from a checkout (the repository root is put on ``sys.path``)::
     python benchmarks/chunked.py                  # both parts, a few minutes
     python benchmarks/chunked.py --quick          # tiny sizes, a smoke test
     python benchmarks/chunked.py --part speed --repeats 7
+    python benchmarks/chunked.py --part split --chunks 256 512 1024
 
 *Speed*: the 4096 x 4096 smoothed-noise field of ``benchmarks/fields.py``
 (iso 0, about 3.7 million vertices) contoured in memory
 (``marching_squares(image, iso)``), through dask's threaded scheduler with 1
 and 2 workers for several chunk sizes (``da.from_array(image, chunks=c)``,
-the array already in memory, so only contouring is timed), and by
+the array already in memory, so only contouring is timed; the engine splits
+chunks over ``MAX_CHUNK_SIDE`` = 1024 a side), and by
 contourpy's ``threaded`` algorithm with 2 threads (the peer).  The tools are
 interleaved, the order rotated every repeat; the median is reported.
+
+*CPU split* (``--part split``, or ``all``): the same field and chunk sizes,
+the chunked call run serially in this thread without dask (tile after
+tile, then the stitch), timed with ``time.thread_time``: the CPU seconds in
+the tile tasks, of which in SciPy's depth-first ring traversal (which holds
+the GIL, so two threads cannot overlap it), and in the stitch after the
+tasks (serial by nature).  It needs no idle second core, so it tells where
+the time goes even on a busy machine.
 
 *Memory*: in a fresh child process, a 16000 x 16000 float32 raster (1 GiB)
 made by ``map_blocks`` in 2000 x 2000 chunks from a smooth field, contoured
@@ -29,6 +39,7 @@ Results go to ``<out>/chunked-<machine>.md`` (printed too) and ``.json``.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import statistics
 import subprocess
@@ -209,7 +220,87 @@ def _one_thread_time(name: str, medians: dict) -> float:
     return medians[name]
 
 
-def markdown(env, arguments, speed, memory) -> str:
+@contextlib.contextmanager
+def timed_traversals(seconds: list):
+    """Add the CPU time of every ring traversal (SciPy's depth-first search,
+    which holds the GIL) to ``seconds`` while the block runs."""
+    from marching_squares._kernel import gluing
+
+    search = gluing.depth_first_order
+
+    def timed(*args, **kwargs):
+        start = time.thread_time()
+        try:
+            return search(*args, **kwargs)
+        finally:
+            seconds.append(time.thread_time() - start)
+
+    gluing.depth_first_order = timed
+    try:
+        yield seconds
+    finally:
+        gluing.depth_first_order = search
+
+
+def cpu_split(image, iso, chunk: int) -> dict:
+    """One thread's CPU seconds of a chunked call: in the tile tasks (and the
+    GIL-holding traversal inside them), in the stitch after them."""
+    import dask.array as da
+
+    from marching_squares import _chunked
+
+    lazy = da.from_array(image, chunks=chunk)
+    traversals: list = []
+    with timed_traversals(traversals):
+        start = time.thread_time()
+        pieces = []
+        for _, _, tile in _chunked._tiles(lazy.chunks):
+            rows = slice(tile.row0, tile.row0 + tile.height)
+            cols = slice(tile.col0, tile.col0 + tile.width)
+            values, invalid = _chunked.as_image(image[rows, cols])
+            levels = [iso]
+            pieces.append(
+                _chunked._tile_levels(values, invalid, tile, levels, SaddleRule.MEAN, True, True)[0]
+            )
+        tasks = time.thread_time() - start
+        in_tasks = sum(traversals)
+        start = time.thread_time()
+        cases = _chunked.ChunkedCases(lazy, iso)
+        _chunked._stitch(pieces, iso, image.shape, SaddleRule.MEAN, cases)
+        stitch = time.thread_time() - start
+    start = time.thread_time()
+    marching_squares(image, iso)
+    in_memory = time.thread_time() - start
+    return {
+        "chunk": chunk,
+        "tiles": len(pieces),
+        "tasks_cpu": tasks,
+        "traversal_cpu": in_tasks,
+        "stitch_cpu": stitch,
+        "in_memory_cpu": in_memory,
+        "fragment_vertices": sum(len(p.fragment_vertices) for p in pieces),
+    }
+
+
+def split_part(size: int, chunk_sizes, repeats: int) -> list[dict]:
+    """:func:`cpu_split` for each chunk size, the medians of `repeats` runs."""
+    image, iso = test_fields.make_field("noise", size)
+    records = []
+    for chunk in chunk_sizes:
+        runs = [cpu_split(image, iso, chunk) for _ in range(repeats + 1)][1:]  # one warm-up
+        record = {key: statistics.median(run[key] for run in runs) for key in runs[0]}
+        record.update(size=size, chunk=chunk, tiles=runs[0]["tiles"])
+        records.append(record)
+        print(
+            f"split {chunk}: tasks {record['tasks_cpu']:.3f} s (traversal "
+            f"{record['traversal_cpu']:.3f} s), stitch {record['stitch_cpu']:.3f} s, "
+            f"in memory {record['in_memory_cpu']:.3f} s",
+            flush=True,
+        )
+    return records
+
+
+def markdown(env, arguments, speed, memory, split=()) -> str:
     lines = [
         f"# Chunked contouring: `{env['machine']}`",
         "",
@@ -244,6 +335,27 @@ def markdown(env, arguments, speed, memory) -> str:
                 f"sorts of two arrays, two threads against one): {floor:.2f} times faster.",
             ]
         lines.append("")
+    if split:
+        lines += [
+            f"## CPU split: smoothed noise {split[0]['size']}^2, one thread (median)",
+            "",
+            "Thread CPU seconds of the chunked call run serially without dask: in the "
+            "tile tasks, of which in SciPy's depth-first ring traversal (it holds the GIL, "
+            "so two threads cannot overlap it), and in the stitch after the tasks (serial).",
+            "",
+            "| chunk | tiles | tasks s | traversal s | traversal share | stitch s "
+            "| stitch share | in-memory s | fragment vertices |",
+            "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+        ]
+        for r in split:
+            total = r["tasks_cpu"] + r["stitch_cpu"]
+            lines.append(
+                f"| {r['chunk']} | {r['tiles']} | {r['tasks_cpu']:.3f} | "
+                f"{r['traversal_cpu']:.3f} | {r['traversal_cpu'] / total:.0%} | "
+                f"{r['stitch_cpu']:.3f} | {r['stitch_cpu'] / total:.0%} | "
+                f"{r['in_memory_cpu']:.3f} | {r['fragment_vertices']} |"
+            )
+        lines.append("")
     if memory:
         size, chunk = memory[0]["size"], memory[0]["chunk"]
         lines += [
@@ -265,9 +377,14 @@ def markdown(env, arguments, speed, memory) -> str:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--part", choices=["speed", "memory", "both"], default="both")
+    parser.add_argument(
+        "--part",
+        choices=["speed", "memory", "split", "both", "all"],
+        default="both",
+        help="both: speed and memory; split: the one-thread CPU split; all: the three",
+    )
     parser.add_argument("--size", type=int, default=4096, help="side of the speed field")
-    parser.add_argument("--chunks", type=int, nargs="+", default=[1024, 2048])
+    parser.add_argument("--chunks", type=int, nargs="+", default=[512, 1024])
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--raster", type=int, default=16000, help="side of the memory raster")
@@ -280,21 +397,29 @@ def main(argv=None) -> int:
         args.size, args.chunks, args.repeats = 256, [64, 128], 1
         args.raster, args.raster_chunk = 400, 100
     env = environment()
-    speed = memory = []
-    if args.part in ("memory", "both"):
+    speed = memory = split = []
+    if args.part in ("memory", "both", "all"):
         memory = memory_part(args.raster, args.raster_chunk, args.in_memory)
-    if args.part in ("speed", "both"):
+    if args.part in ("split", "all"):
+        split = split_part(args.size, args.chunks, args.repeats)
+    if args.part in ("speed", "both", "all"):
         env["parallel_floor"] = parallel_floor(args.threads, args.repeats)
         speed = speed_part(args.size, args.chunks, args.repeats, args.threads)
     env["load_average_end"] = environment()["load_average_start"]
     arguments = sys.argv[1:] if argv is None else list(argv)
-    report = markdown(env, arguments, speed, memory)
+    report = markdown(env, arguments, speed, memory, split)
     print(report)
     if not args.quick:
         args.out.mkdir(parents=True, exist_ok=True)
         stem = args.out / f"chunked-{machine_name()}"
         stem.with_suffix(".md").write_text(report + "\n")
-        record = {"environment": env, "arguments": arguments, "speed": speed, "memory": memory}
+        record = {
+            "environment": env,
+            "arguments": arguments,
+            "speed": speed,
+            "memory": memory,
+            "split": split,
+        }
         stem.with_suffix(".json").write_text(json.dumps(record, indent=1) + "\n")
     return 0
 

@@ -702,6 +702,40 @@ def _checked_array(array):
     return array.rechunk(tuple(tuple(n for n in sizes if n) for sizes in array.chunks))
 
 
+#: The longest side of a tile's chunk: larger chunks are split (see :func:`_split_chunks`).
+MAX_CHUNK_SIDE = 1024
+
+
+def _chunk_parts(sizes, longest: int) -> tuple[int, ...]:
+    """Chunk sizes along one axis with each chunk over `longest` split into
+    nearly equal parts.
+
+    >>> _chunk_parts((4096, 100), 1024), _chunk_parts((2000,), 1024)
+    ((1024, 1024, 1024, 1024, 100), (1000, 1000))
+    """
+    parts = []
+    for size in sizes:
+        count = max(1, -(-size // longest))
+        small, extra = divmod(size, count)
+        parts += [small + 1] * extra + [small] * (count - extra)
+    return tuple(parts)
+
+
+def _split_chunks(array, longest: int | None = None):
+    """The array with chunks no longer than `longest` a side (only split, never merged).
+
+    `longest` defaults to :data:`MAX_CHUNK_SIDE`.  A chunk of a few
+    thousand pixels a side would be one task: split, it
+    gives every worker a share, and each tile's ring traversal (SciPy's
+    depth-first search, which holds the GIL and runs fastest on graphs
+    that fit the cache) stays short.  The result does not depend on the
+    chunking.
+    """
+    longest = MAX_CHUNK_SIDE if longest is None else longest
+    chunks = tuple(_chunk_parts(sizes, longest) for sizes in array.chunks)
+    return array if chunks == array.chunks else array.rechunk(chunks)
+
+
 def contour_chunked_levels(array, levels, *, interpolate, pad, saddle) -> list[Contours]:
     """Contour a 2-D dask array at each of `levels`, chunk by chunk.
 
@@ -728,11 +762,13 @@ def contour_chunked_levels(array, levels, *, interpolate, pad, saddle) -> list[C
     Notes
     -----
     Each tile is one task that contours all levels, so the array is read
-    once.  The computation runs on dask's current scheduler (a
+    once.  Chunks longer than :data:`MAX_CHUNK_SIDE` a side are split
+    first, so that a large chunk still gives every worker a share.  The
+    computation runs on dask's current scheduler (a
     ``dask.distributed`` client if one is active); wrap the call in
     ``dask.diagnostics.ProgressBar()`` to see its progress.
     """
-    array = _checked_array(array)
+    array = _split_chunks(_checked_array(array))
     shape = (int(array.shape[0]), int(array.shape[1]))
     if shape[0] < 2 or shape[1] < 2:
         return [

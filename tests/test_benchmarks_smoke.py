@@ -290,3 +290,23 @@ def test_simplify_benchmark_runs_on_a_small_field(capsys):
     assert len(rows) == 3
     (ours,) = [row for row in rows if "ours" in row]
     assert ours.endswith("| True |")  # our simplified result is valid
+
+
+def test_chunked_benchmark_splits_the_cpu_time_of_the_tiles_and_the_stitch():
+    pytest.importorskip("dask")
+    import chunked  # noqa: E402 - benchmarks/ is on sys.path
+
+    image, iso = fields.make_field("noise", 96)
+    split = chunked.cpu_split(image, iso, 32)
+    assert split["tiles"] == 9 and split["fragment_vertices"] > 0
+    assert 0 <= split["traversal_cpu"] <= split["tasks_cpu"]
+    assert split["stitch_cpu"] > 0 and split["in_memory_cpu"] > 0
+    report = chunked.markdown(
+        {"machine": "m", "date": "d", "commit": "c", "python": "3"}
+        | {"load_average_start": [0], "load_average_end": [0]},
+        [],
+        [],
+        [],
+        [dict(split, size=96)],
+    )
+    assert "| 32 | 9 |" in report

@@ -20,7 +20,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from marching_squares import SaddleRule, marching_squares
+from marching_squares import _chunked as chunked_engine
 from marching_squares._chunked import (
+    _split_chunks,
     _tiles,
     contour_chunked,
     contour_chunked_levels,
@@ -362,6 +364,33 @@ def test_empty_chunks_are_skipped(smooth_field):
     lazy = da.from_array(image, chunks=((3, 0, 6), (4, 0, 0, 6)))
     got = contour_chunked(lazy, 0.0, interpolate=True, pad=True, saddle=SaddleRule.MEAN)
     assert_same_result(marching_squares(image, 0.0), got)
+
+
+def test_large_chunks_are_split_into_nearly_equal_parts():
+    split = _split_chunks(da.zeros((10, 7), chunks=((10,), (3, 4))), 3)
+    assert split.chunks == ((3, 3, 2, 2), (3, 2, 2))
+    small = da.zeros((10, 7), chunks=3)
+    assert _split_chunks(small, 3) is small
+
+
+def test_a_single_large_chunk_gives_many_tasks_and_the_same_result(smooth_field, monkeypatch):
+    from dask.callbacks import Callback
+
+    tiles = []
+
+    class Tiles(Callback):
+        def _posttask(self, key, result, dsk, state, worker_id):
+            if str(key[0]).startswith("_run_tile"):
+                tiles.append(key)  # one tile's pieces
+
+    monkeypatch.setattr(chunked_engine, "MAX_CHUNK_SIDE", 8)
+    image = smooth_field((23, 31), seed=9)
+    with Tiles():
+        got = contour_chunked(
+            da.from_array(image, chunks=-1), 0.1, interpolate=True, pad=True, saddle=SaddleRule.MEAN
+        )
+    assert len(tiles) == 3 * 4  # 23 rows in parts of 8, 8, 7; 31 columns in 8, 8, 8, 7
+    assert_same_result(marching_squares(image, 0.1), got)
 
 
 # -- what filled bands need (the lead's integration recipe) ----------------------
