@@ -69,7 +69,8 @@ from fractions import Fraction
 
 import numpy as np
 
-from ._rings import at_inside_pixel, require_closed, ring_of_vertex, signed_areas, successors
+from ._kernel.blocks import BLOCK_SIZE, blocks
+from ._rings import at_inside_pixel, require_closed, signed_areas
 from ._validation import as_index
 
 __all__ = [
@@ -169,13 +170,9 @@ def ring_hierarchy(contours) -> tuple[np.ndarray, np.ndarray]:
     if count == 0:
         return np.zeros(0, np.int64), np.zeros(0, np.int64)
     require_closed(contours.closed, "the ring hierarchy (parents, depth)")
-    vertices = np.asarray(contours.vertices, dtype=np.float64)
-    offsets = np.asarray(contours.offsets, dtype=np.int64)
+    edges = _Edges(contours.vertices, contours.offsets)
     inside = inside_from_cases(contours.cases, contours.shape)
-    ring = ring_of_vertex(offsets)
-    start, end = vertices, vertices[successors(offsets)]
-    x0, y0 = start[:, 0], start[:, 1]
-    x1, y1 = end[:, 0], end[:, 1]
+    width = contours.shape[1]
 
     # Outer boundary or hole, by construction (module docstring, step 3): at
     # a ring's leftmost crossing of its topmost line, the region it encloses
@@ -184,17 +181,17 @@ def ring_hierarchy(contours) -> tuple[np.ndarray, np.ndarray]:
     # Rings of zero height are strips: outer iff through inside pixel centres.
     outer = np.zeros(count, dtype=bool)
 
-    edges = (x0, y0, x1, y1, ring, inside, contours.shape[1])
     # Lines just below each pixel row (y = r + 0): every ring but the few
     # that hang from a row (or lie flat on it) crosses one.
-    neighbour, inside_right, queried, upwards = _nearest_on_lines(*edges, below=True)
+    neighbour, inside_right, queried, upwards = _nearest_on_lines(edges, inside, width, below=True)
     outer[queried] = upwards[queried]
     lonely = np.flatnonzero(~queried)
     if lonely.size:
         # Lines just above the rows (y = r - 0), only on the rows where a
         # lonely ring ends: every ring that hangs from a row crosses one.
-        rows = np.unique(np.floor(np.maximum.reduceat(y0, offsets[:-1])[lonely]))
-        near, right, hit, upwards = _nearest_on_lines(*edges, below=False, rows=rows)
+        y = edges.vertices[:, 1]
+        rows = np.unique(np.floor(np.maximum.reduceat(y, edges.offsets[:-1])[lonely]))
+        near, right, hit, upwards = _nearest_on_lines(edges, inside, width, below=False, rows=rows)
         take = lonely[hit[lonely]]
         neighbour[take], inside_right[take] = near[take], right[take]
         outer[take] = upwards[take]
@@ -202,36 +199,103 @@ def ring_hierarchy(contours) -> tuple[np.ndarray, np.ndarray]:
         if flat_rings.size:
             # Rings of zero height: seen from just below the midpoint of one
             # of their edges.
-            near, right = _query_points_below(*edges, offsets, flat_rings)
+            near, right = _query_points_below(edges, inside, width, flat_rings)
             neighbour[flat_rings], inside_right[flat_rings] = near, right
-            outer[flat_rings] = _through_inside_centres(x0, y0, offsets, flat_rings, inside)
+            x = edges.vertices[:, 0]
+            outer[flat_rings] = _through_inside_centres(x, y, edges.offsets, flat_rings, inside)
     direct = (neighbour >= 0) & (inside_right == outer[np.maximum(neighbour, 0)])
     parents = _resolve_siblings(neighbour, direct)
     return parents, _depths(parents)
 
 
-def _crossings(x0, y0, x1, y1, ring, inside, *, below, rows=None):
-    """The edges that cross the lines y = r + 0 (`below`) or y = r - 0.
+class _Edges:
+    """The edges of closed rings, read where they are needed, never all at once.
 
-    Returns, per crossing edge: its index, row, x on the row, slope (the
-    change of x per unit of distance from the row), tie key and whether the
-    edge runs downwards (towards larger y).
+    Edge *i* runs from vertex *i* to the next vertex of its ring.  Nothing
+    per vertex is stored (no ring index, successor or end point arrays over
+    all N vertices): the edges that cross the scan lines are found block by
+    block, and their ends are gathered by position.
     """
-    y_up = np.minimum(y0, y1)
-    y_down = np.maximum(y0, y1)
-    on_row = y_up if below else y_down  # the end point that must lie on the row
-    crossing = (y_down > y_up) & (on_row == np.floor(on_row))
-    if rows is not None:
-        crossing &= np.isin(on_row, rows)
-    seg = np.flatnonzero(crossing)
-    down = y1[seg] > y0[seg]
+
+    def __init__(self, vertices, offsets):
+        self.vertices = np.asarray(vertices, dtype=np.float64)
+        self.offsets = np.asarray(offsets, dtype=np.int64)
+        self.size = len(self.vertices)
+
+    def rings(self, positions) -> np.ndarray:
+        """The ring of each vertex position."""
+        return np.searchsorted(self.offsets, positions, side="right") - 1
+
+    def ends(self, positions):
+        """``(x0, y0, x1, y1, ring)`` of the edges that start at `positions`."""
+        ring = self.rings(positions)
+        following = positions + 1
+        wraps = following == self.offsets.take(ring + 1)
+        following[wraps] = self.offsets.take(ring[wraps])
+        start, end = self.vertices.take(positions, axis=0), self.vertices.take(following, axis=0)
+        return start[:, 0], start[:, 1], end[:, 0], end[:, 1], ring
+
+    def crossing_chunks(self, *, below, rows=None):
+        """The edges that cross the lines y = r + 0 (`below`) or y = r - 0, line by line.
+
+        Yields ``(positions, rows)`` of the crossing edges in chunks of about
+        :data:`.blocks.BLOCK_SIZE` crossings that hold whole lines, sorted by
+        row, then by position.  The crossings are found block by block and
+        kept as one int64 each, ``(row - lowest row) * N + position``, sorted
+        in place: 8 bytes per crossing, about 4 per vertex.
+        """
+        n = self.size
+        lowest = float(np.floor(self.vertices[:, 1].min()))
+        pieces = []
+        for block in blocks(n):
+            positions = np.arange(block.start, block.stop, dtype=np.int64)
+            _, y0, _, y1, _ = self.ends(positions)
+            y_up, y_down = np.minimum(y0, y1), np.maximum(y0, y1)
+            on_row = y_up if below else y_down  # the end point that must lie on the row
+            crossing = (y_down > y_up) & (on_row == np.floor(on_row))
+            if rows is not None:
+                crossing &= np.isin(on_row, rows)
+            at = np.flatnonzero(crossing)
+            key = (on_row[at] - lowest).astype(np.int64)
+            key *= n
+            key += positions[at]
+            pieces.append(key)
+        keys = np.empty(sum(piece.size for piece in pieces), dtype=np.int64)
+        filled = 0
+        while pieces:  # each piece is freed as soon as it is copied
+            piece = pieces.pop(0)
+            keys[filled : filled + piece.size] = piece
+            filled += piece.size
+        keys.sort()
+        start = 0
+        while start < keys.size:
+            stop = min(start + BLOCK_SIZE, keys.size)
+            if stop < keys.size:  # back to the start of the line at `stop`, or on to its end
+                line_start = keys[stop] - keys[stop] % n
+                stop = int(np.searchsorted(keys, line_start, side="left"))
+                if stop == start:
+                    stop = int(np.searchsorted(keys, line_start + n, side="left"))
+            chunk = keys[start:stop]
+            yield chunk % n, chunk // n + int(lowest)
+            start = stop
+
+
+def _crossings(edges, positions, rows, inside, *, below):
+    """What the sort needs of the edges at `positions`, which cross the lines at `rows`.
+
+    The lines are y = r + 0 (`below`) or y = r - 0.  Returns, per crossing
+    edge: its ring, x on the row, slope (the change of x per unit of distance
+    from the row), tie key, whether the edge runs downwards (towards larger
+    y), and its far end ``(x, y)``.
+    """
+    x0, y0, x1, y1, ring = edges.ends(positions)
+    down = y1 > y0
     starts_on_row = down if below else ~down  # the start point is on the row
-    x_row = np.where(starts_on_row, x0[seg], x1[seg])
-    x_far = np.where(starts_on_row, x1[seg], x0[seg])
-    y_far = np.where(starts_on_row, y1[seg], y0[seg])
-    row = on_row[seg].astype(np.int64)
+    x_row = np.where(starts_on_row, x0, x1)
+    x_far = np.where(starts_on_row, x1, x0)
+    y_far = np.where(starts_on_row, y1, y0)
     with np.errstate(over="ignore"):  # a subnormal height: an infinite slope still sorts
-        slope = (x_far - x_row) / np.abs(y_far - row)
+        slope = (x_far - x_row) / np.abs(y_far - rows)
     # Tie break between two overlapping edges (a strip of zero width): the
     # inside lies on the left of every edge, so an edge running downwards has
     # the inside on its -x side.  Of an outside strip's two edges the left
@@ -243,10 +307,10 @@ def _crossings(x0, y0, x1, y1, ring, inside, *, below, rows=None):
     # Edges of one level only overlap between pixel centres.  Two edges that
     # overlap between other points are a band's: its two levels' crossings
     # coincide after rounding, and the strip between them is in the band.
-    strip_inside = at_inside_pixel(x_row, row, inside) | at_inside_pixel(x_far, y_far, inside)
-    strip_inside |= ~(_is_centre(x_row, row) & _is_centre(x_far, y_far))
+    strip_inside = at_inside_pixel(x_row, rows, inside) | at_inside_pixel(x_far, y_far, inside)
+    strip_inside |= ~(_is_centre(x_row, rows) & _is_centre(x_far, y_far))
     tie = (down == strip_inside).astype(np.int8)  # 0 for the left edge
-    return seg, row, x_row, slope, tie, down, (x_far, y_far)
+    return ring, x_row, slope, tie, down, (x_far, y_far)
 
 
 def _through_inside_centres(x, y, offsets, rings, inside) -> np.ndarray:
@@ -263,8 +327,12 @@ def _is_centre(x, y) -> np.ndarray:
     return (x == np.floor(x)) & (y == np.floor(y))
 
 
-def _nearest_on_lines(x0, y0, x1, y1, ring, inside, width, *, below, rows=None):
+def _nearest_on_lines(edges, inside, width, *, below, rows=None):
     """For each ring, the ring crossed just left of its leftmost crossing.
+
+    The lines are sorted chunk by chunk (:meth:`_Edges.crossing_chunks`):
+    the rings first met in a chunk are queried there, so the order of all
+    crossings of all lines is never held at once.
 
     Returns
     -------
@@ -280,70 +348,83 @@ def _nearest_on_lines(x0, y0, x1, y1, ring, inside, width, *, below, rows=None):
         Whether the ring's own first crossing runs upwards (towards smaller
         y): then the region it encloses is inside, an outer boundary.
     """
-    count = int(ring[-1]) + 1 if ring.size else 0
-    seg, row, x_row, slope, tie, down, far = _crossings(
-        x0, y0, x1, y1, ring, inside, below=below, rows=rows
-    )
+    count = edges.offsets.size - 1
     neighbour = np.full(count, -1, dtype=np.int64)
     inside_right = np.zeros(count, dtype=bool)
     queried = np.zeros(count, dtype=bool)
     upwards = np.zeros(count, dtype=bool)
-    if seg.size == 0:
-        return neighbour, inside_right, queried, upwards
-    order = _sort_crossings(row, x_row, slope, tie, width, far)
-    sorted_ring = ring[seg][order]
-    sorted_row = row[order]
-    first = np.empty(count, dtype=np.int64)
-    positions = np.arange(order.size)
-    first[sorted_ring[::-1]] = positions[::-1]  # the first occurrence wins
-    queried[sorted_ring] = True
-    rings = np.flatnonzero(queried)
-    at = first[rings]
-    upwards[rings] = ~down[order][at]
-    before = at - 1
-    same_line = before >= 0
-    same_line[same_line] = sorted_row[before[same_line]] == sorted_row[at[same_line]]
-    found = rings[same_line]
-    neighbour[found] = sorted_ring[before[same_line]]
-    inside_right[found] = ~down[order][before[same_line]]
+    first = np.empty(count, dtype=np.int64)  # scratch: a ring's first place in a chunk
+    for positions, row in edges.crossing_chunks(below=below, rows=rows):
+        ring, x_row, slope, tie, down, far = _crossings(edges, positions, row, inside, below=below)
+        order = _sort_crossings(row, x_row, slope, tie, width, far)
+        sorted_ring, sorted_row, sorted_down = ring[order], row[order], down[order]
+        places = np.arange(order.size)
+        first[sorted_ring[::-1]] = places[::-1]  # the first occurrence wins
+        at = np.flatnonzero(first[sorted_ring] == places)
+        at = at[~queried[sorted_ring[at]]]  # rings met in an earlier chunk are done
+        rings = sorted_ring[at]
+        queried[rings] = True
+        upwards[rings] = ~sorted_down[at]
+        before = at - 1
+        same_line = before >= 0
+        same_line[same_line] = sorted_row[before[same_line]] == sorted_row[at[same_line]]
+        found = rings[same_line]
+        neighbour[found] = sorted_ring[before[same_line]]
+        inside_right[found] = ~sorted_down[before[same_line]]
     return neighbour, inside_right, queried, upwards
 
 
-def _query_points_below(x0, y0, x1, y1, ring, inside, width, offsets, targets):
+def _query_points_below(edges, inside, width, targets):
     """Nearest crossing left of a point just below an edge of each target.
 
     For rings of zero height (all vertices on one row): the point is the
     midpoint of their first edge, moved an infinitesimal distance down.
+    The lines are taken chunk by chunk, with the points on them.
     """
-    first_edge = offsets[targets]
-    q_row = y0[first_edge].astype(np.int64)
-    q_x = 0.5 * (x0[first_edge] + x1[first_edge])
-    seg, row, x_row, slope, tie, down, far = _crossings(
-        x0, y0, x1, y1, ring, inside, below=True, rows=np.unique(q_row)
-    )
-    n_cross = seg.size
+    x0, y0, x1, _, _ = edges.ends(edges.offsets[targets])
+    q_row = y0.astype(np.int64)
+    q_x = 0.5 * (x0 + x1)
+    by_row = np.argsort(q_row, kind="stable")
+    neighbour = np.full(targets.size, -1, dtype=np.int64)
+    inside_right = np.zeros(targets.size, dtype=bool)
+    for positions, row in edges.crossing_chunks(below=True, rows=np.unique(q_row)):
+        lo = np.searchsorted(q_row[by_row], row[0], side="left")
+        hi = np.searchsorted(q_row[by_row], row[-1], side="right")
+        points = by_row[lo:hi]
+        if points.size == 0:
+            continue
+        near, right = _nearest_left_of_points(
+            edges, inside, width, positions, row, q_row[points], q_x[points]
+        )
+        neighbour[points], inside_right[points] = near, right
+    return neighbour, inside_right
+
+
+def _nearest_left_of_points(edges, inside, width, positions, row, q_row, q_x):
+    """The crossing just left of each point (q_x, q_row + 0), among those of one chunk."""
+    ring, x_row, slope, tie, down, far = _crossings(edges, positions, row, inside, below=True)
+    n_cross, n_points = positions.size, q_row.size
     rows = np.concatenate([row, q_row])
-    xs = np.concatenate([x_row, q_x])
     order = _sort_crossings(
         rows,
-        xs,
-        np.concatenate([slope, np.zeros(targets.size)]),
-        np.concatenate([tie, np.zeros(targets.size, np.int8)]),
+        np.concatenate([x_row, q_x]),
+        np.concatenate([slope, np.zeros(n_points)]),
+        np.concatenate([tie, np.zeros(n_points, np.int8)]),
         width,
-        tuple(np.concatenate([f, np.full(targets.size, np.nan)]) for f in far),
+        tuple(np.concatenate([f, np.full(n_points, np.nan)]) for f in far),
     )
     is_real = order < n_cross
-    positions = np.arange(order.size)
-    last_real = np.maximum.accumulate(np.where(is_real, positions, -1))
-    where = np.empty(targets.size, dtype=np.int64)
-    where[order[~is_real] - n_cross] = positions[~is_real]
+    places = np.arange(order.size)
+    last_real = np.maximum.accumulate(np.where(is_real, places, -1))
+    where = np.empty(n_points, dtype=np.int64)
+    where[order[~is_real] - n_cross] = places[~is_real]
     before = np.where(where > 0, last_real[np.maximum(where - 1, 0)], -1)
     ok = before >= 0
     ok[ok] = rows[order[before[ok]]] == q_row[ok]
-    neighbour = np.full(targets.size, -1, dtype=np.int64)
-    inside_right = np.zeros(targets.size, dtype=bool)
+    neighbour = np.full(n_points, -1, dtype=np.int64)
+    inside_right = np.zeros(n_points, dtype=bool)
     hit = order[before[ok]]
-    neighbour[ok] = ring[seg[hit]]
+    neighbour[ok] = ring[hit]
     inside_right[ok] = ~down[hit]
     return neighbour, inside_right
 

@@ -27,8 +27,8 @@ from ..contours import Contours
 from .border import split_at_border
 from .cells import PackedCases, crossed_cases, crossed_cells, padded_inside, saddle_joins
 from .cleanup import centre_positions, clean_rings, compact, kept_positions
-from .edge_codes import CASE_STRIDE, ENTRY_BITS, JOINED_STRIDE, SLOT_STRIDE
-from .gluing import glue_cycles, ring_seeds
+from .edge_codes import CASE_STRIDE, ENTRY_BITS, JOINED_STRIDE, SLOT_STRIDE, SplitCodes
+from .gluing import cycle_buffer, glue_linked, ring_seeds
 from .linking import link_edges
 from .pixels import VertexPixels, pixel_pairs
 from .vertices import place_vertices
@@ -52,6 +52,11 @@ STEPS = (
 )
 
 
+#: Padded images up to this many pixels keep their edge codes as
+#: :class:`.edge_codes.SplitCodes` (int32 cells: 5 bytes an edge, not 8).
+_SPLIT_CODES_PIXELS = 2**31
+
+
 def contour(values, invalid, iso, rule, interpolate, pad, on_step) -> Contours:
     """Run the kernel on checked input; see :func:`marching_squares.marching_squares`.
 
@@ -72,15 +77,27 @@ def contour(values, invalid, iso, rule, interpolate, pad, on_step) -> Contours:
     if cells.size == 0:
         return Contours.empty(values.shape, iso, rule.value, cases=cases_of_cells)
     cases = crossed_cases(inside, cells)
+    del inside
     on_step("cases")
     saddle_at, joined = saddle_joins(cases, cells, flat_values, invalid, frame_iso, rule, width + 2)
     on_step("saddles")
-    code = _edge_codes(cells, cases, saddle_at, joined)
+    code: SplitCodes | np.ndarray
+    if (height + 2) * (width + 2) <= _SPLIT_CODES_PIXELS:
+        code = _split_edge_codes(cells, cases, saddle_at, joined)  # 5 bytes an edge, not 8
+    else:
+        code = _edge_codes(cells, cases, saddle_at, joined)
+    del joined
     on_step("case table")
-    successor = link_edges(code, cells, width + 2)
+    # The successors go straight into the traversal's buffer, and the cells
+    # and cases die before it runs: the traversal is the kernel's peak.
+    seeds = ring_seeds(cases, code, saddle_at)
+    del cases, saddle_at
+    successor_and_spine = cycle_buffer(code.size, seeds.size)
+    link_edges(code, cells, width + 2, out=successor_and_spine[: code.size])
+    del cells
     on_step("link edges")
-    order, offsets = glue_cycles(successor, ring_seeds(cases, code, saddle_at))
-    del successor
+    order, offsets = glue_linked(successor_and_spine, code.size, seeds)
+    del successor_and_spine, seeds
     on_step("glue rings")
     vertices, near_centre, on_padding = place_vertices(
         code, order, flat_values, invalid, frame_iso, interpolate, width, height
@@ -151,3 +168,16 @@ def _edge_codes(cells, cases, saddle_at, joined) -> np.ndarray:
     slot0[saddle_at] += JOINED_STRIDE * joined
     code[n_cells:] = slot0[saddle_at] + SLOT_STRIDE
     return code
+
+
+def _split_edge_codes(cells, cases, saddle_at, joined) -> SplitCodes:
+    """:func:`_edge_codes` as :class:`.edge_codes.SplitCodes`, with no int64 codes made."""
+    n_cells = cells.size
+    cell = np.empty(n_cells + saddle_at.size, dtype=np.int32)
+    cell[:n_cells] = cells
+    cell[n_cells:] = cells[saddle_at]
+    entry = np.empty(cell.size, dtype=np.uint8)
+    slot0 = np.multiply(cases, np.uint8(CASE_STRIDE), out=entry[:n_cells])
+    slot0[saddle_at] += np.uint8(JOINED_STRIDE) * joined
+    entry[n_cells:] = slot0[saddle_at] + np.uint8(SLOT_STRIDE)
+    return SplitCodes(cell, entry)

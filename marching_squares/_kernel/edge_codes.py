@@ -18,7 +18,10 @@ module reads and writes codes through the names below, never through bare
 
 from __future__ import annotations
 
+import numpy as np
+
 from ..case_table import BOTTOM, RIGHT, SADDLE_CASES, edge_lookup
+from .blocks import blocks
 
 __all__ = [
     "ENTRY_BITS",
@@ -32,6 +35,8 @@ __all__ = [
     "entry_index",
     "cell_of",
     "entry_of",
+    "cells_and_entries",
+    "SplitCodes",
 ]
 
 #: Bits of a code that hold the table entry.
@@ -85,3 +90,53 @@ SEED_CASES = tuple(
 )
 if RING_SEED[SLOT_STRIDE::2].any():  # pragma: no cover - the table is fixed data
     raise AssertionError("a slot-1 edge is a ring seed: ring_seeds misses it")
+
+
+class SplitCodes:
+    """Edge codes held as int32 cells and uint8 entries: 5 bytes an edge, not 8.
+
+    What the kernel reads of an int64 code array is offered: :attr:`size`,
+    :meth:`take` (int64 codes), and the two parts of a slice
+    (:meth:`cells_and_entries`).  For images of up to 2**31 padded pixels.
+
+    Examples
+    --------
+    >>> code = np.array([5 << ENTRY_BITS | 56, 7 << ENTRY_BITS | 23])
+    >>> split = SplitCodes.of(code)
+    >>> split.take(np.array([1, 0])).tolist() == code[::-1].tolist()
+    True
+    """
+
+    def __init__(self, cell, entry):
+        if cell.dtype != np.int32 or entry.dtype != np.uint8 or cell.shape != entry.shape:
+            raise ValueError("SplitCodes needs int32 cells and uint8 entries of one shape")
+        self.cell, self.entry = cell, entry
+        self.size = cell.size
+
+    @classmethod
+    def of(cls, code) -> SplitCodes:
+        """The split form of int64 codes, converted block by block."""
+        split = cls(np.empty(code.size, dtype=np.int32), np.empty(code.size, dtype=np.uint8))
+        for block in blocks(code.size):
+            split.cell[block] = cell_of(code[block])
+            split.entry[block] = entry_of(code[block])
+        return split
+
+    def take(self, indices) -> np.ndarray:
+        """The int64 codes at `indices`."""
+        code = self.cell.take(indices).astype(np.int64)
+        code <<= ENTRY_BITS
+        code |= self.entry.take(indices)
+        return code
+
+    def cells_and_entries(self, where):
+        """Cells (int64) and entries of the codes at `where` (a slice or indices)."""
+        return self.cell[where].astype(np.int64), self.entry[where]
+
+
+def cells_and_entries(code, where):
+    """Cells and table entries of ``code[where]``, for int64 codes or :class:`SplitCodes`."""
+    if isinstance(code, SplitCodes):
+        return code.cells_and_entries(where)
+    part = code[where]
+    return cell_of(part), entry_of(part)

@@ -14,7 +14,7 @@ from scipy.sparse.csgraph import depth_first_order
 
 from .edge_codes import RING_SEED, SEED_CASES, entry_of
 
-__all__ = ["glue_cycles", "ring_seeds"]
+__all__ = ["glue_cycles", "glue_linked", "cycle_buffer", "ring_seeds"]
 
 
 def ring_seeds(cases, code, saddle_at) -> np.ndarray:
@@ -26,8 +26,9 @@ def ring_seeds(cases, code, saddle_at) -> np.ndarray:
     seed = np.zeros(cases.size, dtype=bool)
     for case in SEED_CASES:
         seed |= cases == case
-    seed[saddle_at] = RING_SEED.take(entry_of(code[saddle_at]))
-    return np.flatnonzero(seed)
+    seed[saddle_at] = RING_SEED.take(entry_of(code.take(saddle_at)))
+    starts = np.flatnonzero(seed)
+    return starts.astype(np.int32) if code.size < 2**31 else starts
 
 
 def glue_cycles(successor: np.ndarray, starts=None) -> tuple[np.ndarray, np.ndarray]:
@@ -79,9 +80,38 @@ def glue_cycles(successor: np.ndarray, starts=None) -> tuple[np.ndarray, np.ndar
         return np.zeros(0, dtype=np.int32), np.zeros(1, dtype=np.int64)
     if starts is None:
         starts = np.arange(n)
-    m = starts.size
-    indices = np.empty(n + 2 * m - 1, dtype=np.int32)
+    indices = cycle_buffer(n, starts.size)
     indices[:n] = successor
+    return glue_linked(indices, n, starts)
+
+
+def cycle_buffer(n: int, n_starts: int) -> np.ndarray:
+    """An int32 buffer for :func:`glue_linked`: the successors of `n` vertices, then the spine.
+
+    The caller writes the permutation into its first `n` entries (the
+    kernel's :func:`.linking.link_edges` writes straight there, so that no
+    separate successor array is alive during the traversal).
+
+    >>> cycle_buffer(4, 2).shape
+    (7,)
+    """
+    return np.empty(n + 2 * max(n_starts, 1) - 1, dtype=np.int32)
+
+
+def glue_linked(indices: np.ndarray, n: int, starts) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`glue_cycles` of the permutation in ``indices[:n]`` (a :func:`cycle_buffer`).
+
+    The rest of `indices` is overwritten with the spine.
+
+    >>> indices = cycle_buffer(3, 1)
+    >>> indices[:3] = [1, 2, 0]
+    >>> [a.tolist() for a in glue_linked(indices, 3, np.array([0]))]
+    [[0, 1, 2], [0, 3]]
+    """
+    m = starts.size
+    if m == 0:
+        raise RuntimeError("ring traversal failed: no start candidate for the rings")
+    successor = indices[:n]
     spine = indices[n:]
     spine[0::2] = starts
     spine[1::2] = np.arange(n + 1, n + m, dtype=np.int32)
@@ -91,6 +121,7 @@ def glue_cycles(successor: np.ndarray, starts=None) -> tuple[np.ndarray, np.ndar
     weights = np.broadcast_to(np.float64(1.0), indices.shape)
     graph = csr_matrix((weights, indices, indptr), shape=(n + m, n + m))
     nodes = depth_first_order(graph, n, directed=True, return_predecessors=False)
+    del graph
     is_vertex = nodes < n
     order = nodes[is_vertex]
     if order.size != n:
@@ -98,9 +129,11 @@ def glue_cycles(successor: np.ndarray, starts=None) -> tuple[np.ndarray, np.ndar
     # A ring starts at each vertex listed right after spine node k; before
     # it come spine nodes 0..k, so it sits k + 1 places earlier in `order`.
     after_spine = np.flatnonzero(is_vertex[1:] > is_vertex[:-1]) + 1
+    del is_vertex
     offsets = np.empty(after_spine.size + 1, dtype=np.int64)
     np.subtract(after_spine, nodes[after_spine - 1] - (n - 1), out=offsets[:-1])
     offsets[-1] = n
+    del nodes, after_spine
     # Invariant: every ring closes on itself (R checks, cheap).
     if np.any(successor[order[offsets[1:] - 1]] != order[offsets[:-1]]):
         raise RuntimeError("ring traversal failed: a ring does not close on itself")

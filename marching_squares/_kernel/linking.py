@@ -16,23 +16,26 @@ from __future__ import annotations
 import numpy as np
 
 from .blocks import blocks
-from .edge_codes import EDGE_TABLES, cell_of, entry_of
+from .edge_codes import EDGE_TABLES, cells_and_entries
 
 __all__ = ["link_edges"]
 
 
-def link_edges(code, cells, padded_width):
+def link_edges(code, cells, padded_width, out=None):
     """The successor of every edge, as positions into `code`.
 
     Parameters
     ----------
-    code : ndarray of int64, shape (E,)
+    code : ndarray of int64, shape (E,), or :class:`.edge_codes.SplitCodes`
         The edges (:mod:`.edge_codes`): the K slot-0 edges of the crossed
         cells, then the slot-1 edges of the saddle cells.
     cells : ndarray of int64, shape (K,)
         The crossed cells, sorted (padded flat index of corner D).
     padded_width : int
         Row length of the padded mask.
+    out : ndarray, shape (E,), optional
+        Where to write the result (a :func:`.gluing.cycle_buffer`'s front),
+        of the dtype below.
 
     Returns
     -------
@@ -52,18 +55,25 @@ def link_edges(code, cells, padded_width):
     # The step across the side where each table entry ends (0: no edge).
     to_step = np.where(to_side >= 0, step.take(np.maximum(to_side, 0)), 0)
     rank_of = _rank_lookup(cells, code.size)
-    successor = np.empty(code.size, dtype=np.int32 if code.size < 2**31 else np.int64)
+    dtype = np.int32 if code.size < 2**31 else np.int64
+    if out is None:
+        out = np.empty(code.size, dtype=dtype)
+    elif out.shape != (code.size,) or out.dtype != dtype:
+        raise ValueError(
+            f"out must be {dtype.__name__} of shape ({code.size},), got {out.dtype} {out.shape}"
+        )
+    successor = out
     for block in blocks(code.size):
-        neighbour = cell_of(code[block])  # the cell ...
-        neighbour += to_step.take(entry_of(code[block]))  # ... across the end side
+        neighbour, entry = cells_and_entries(code, block)  # the cell ...
+        neighbour += to_step.take(entry)  # ... across the end side
         successor[block] = rank_of(neighbour)
-    second = code[n_cells:]
+    second_cell, second_entry = cells_and_entries(code, slice(n_cells, None))
     _enter_second_edges(
         successor,
         rank_of,
-        cell_of(second),
-        from_side.take(entry_of(second)),
-        lambda ranks: to_side.take(entry_of(code[ranks])),
+        second_cell,
+        from_side.take(second_entry),
+        lambda ranks: to_side.take(cells_and_entries(code, ranks)[1]),
         n_cells,
         step,
     )
