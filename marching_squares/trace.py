@@ -5,6 +5,7 @@ Usage::
     marching-squares trace INPUT --iso 0.5 [--invert] [--saddle mean]
                            [--no-interpolate] -o OUTPUT.svg|.geojson|.gpkg|.fgb
     marching-squares trace dem.png --raw --levels 100,200,300 [--bands] -o OUTPUT
+    marching-squares trace big.tif --raw --iso 1200 [--chunks N] [--progress] -o OUTPUT
 
 The image is read with Pillow, as matplotlib reads images (PNG, JPEG, TIFF,
 BMP, GIF, WebP, ...), turned into one value per pixel and traced at
@@ -54,6 +55,25 @@ CRS, and no-data pixels are outside every shape.  Without rasterio such a
 file is an error, unless ``--pixel-coordinates`` asks to trace it in pixel
 coordinates, so the output never depends silently on what is installed.
 
+Large rasters
+-------------
+A raster with more than :data:`CHUNKED_PIXELS` pixels (``--chunks auto``,
+the default), or any raster with ``--chunks N``, is traced chunk by chunk
+with dask (the ``dask`` extra): the values become a dask array in chunks
+of about N x N pixels (:data:`AUTO_CHUNK_SIDE` for ``auto``), each chunk is
+contoured as its own task on dask's threaded scheduler, and the pieces are
+stitched exactly, so the output holds the same polygons with the same
+coordinates as the in-memory trace (their order, and the first vertex of a
+ring, may differ).  A file that rasterio reads (a GeoTIFF) is then read
+window by window, each chunk a whole number of the file's internal tiles
+or strips, and never held whole; a zarr store (a ``.zarr`` directory,
+needs ``zarr``) is read with ``dask.array.from_zarr``, values as stored,
+always chunk by chunk (by its own chunks unless ``--chunks N``); other
+images are decoded whole, then cut into chunks.  The range check of the
+levels is one more pass over the chunks.  ``--progress`` shows dask's
+progress bar on stderr (by default when stderr is a terminal, and only
+for a chunked run); ``--no-progress`` hides it.
+
 Every error (missing or unreadable file, unknown extension, bad option,
 missing optional package) is reported in one line on stderr with a non-zero
 exit status: 2 for a bad command line, 1 for a failure while reading,
@@ -63,6 +83,7 @@ tracing or writing.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import json
 import os
@@ -74,7 +95,16 @@ import numpy as np
 
 from ._optional import import_optional, install_hint
 
-__all__ = ["main", "build_parser", "read_luminance", "read_raster", "Raster", "OUTPUT_FORMATS"]
+__all__ = [
+    "main",
+    "build_parser",
+    "read_luminance",
+    "read_raster",
+    "Raster",
+    "OUTPUT_FORMATS",
+    "CHUNKED_PIXELS",
+    "AUTO_CHUNK_SIDE",
+]
 
 #: Output extensions and the format they select.
 OUTPUT_FORMATS = {
@@ -84,6 +114,12 @@ OUTPUT_FORMATS = {
     ".gpkg": "GPKG",
     ".fgb": "FlatGeobuf",
 }
+
+#: ``--chunks auto`` traces a raster with more pixels than this chunk by chunk.
+CHUNKED_PIXELS = 40_000_000
+
+#: The chunk side of ``--chunks auto``, before it is aligned to a file's tiles or strips.
+AUTO_CHUNK_SIDE = 1024
 
 _PROG = "marching-squares trace"
 _LUMA = np.array([0.2126, 0.7152, 0.0722])
@@ -95,7 +131,7 @@ Trace the shapes of an image, or the contours of a DEM, with marching squares
 and write them as SVG, GeoJSON, GeoPackage or FlatGeobuf (chosen by the
 output's extension)."""
 
-_EPILOG = """\
+_EPILOG = f"""\
 pixel values: integer images are scaled to 0..1 (k/255 for 8-bit, k/65535 for
 16-bit), colour images become their luma, so --iso is a brightness; float
 images are used as stored. --raw traces the stored values instead (16-bit PNG
@@ -108,6 +144,12 @@ coordinates (x = column, y = row, pixel centres at integers), or in world
 coordinates for a GeoTIFF, read with rasterio (pip install
 "marching-squares[raster]"), which also gives .gpkg/.fgb their CRS.
 
+large rasters: over {CHUNKED_PIXELS // 1_000_000} million pixels (or with --chunks N) the raster is
+traced chunk by chunk with dask (pip install "marching-squares[dask]"), with
+the same result; a GeoTIFF is then read window by window (aligned to its
+tiles or strips), a .zarr store (needs zarr) by its chunks. --progress shows
+dask's progress bar on stderr (default: when stderr is a terminal).
+
 exit status: 0 on success (also for an empty result), 1 when reading,
 tracing or writing fails, 2 for a bad command line.
 
@@ -115,7 +157,8 @@ examples:
   marching-squares trace logo.png --iso 0.5 --invert -o logo.svg
   marching-squares trace dem.png --raw --iso 1200 -o coast.geojson
   marching-squares trace dem.tif --raw --levels 100,200,300 -o contours.gpkg
-  marching-squares trace dem.tif --raw --levels=-50,0,50,100 --bands -o bands.fgb"""
+  marching-squares trace dem.tif --raw --levels=-50,0,50,100 --bands -o bands.fgb
+  marching-squares trace big.tif --raw --levels 0,500,1000 --chunks 2048 -o big.gpkg"""
 
 
 class _UsageError(Exception):
@@ -137,7 +180,9 @@ def build_parser(prog=None) -> argparse.ArgumentParser:
         epilog=_EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    parser.add_argument("input", metavar="INPUT", help="image file (PNG, JPEG, TIFF, ...)")
+    parser.add_argument(
+        "input", metavar="INPUT", help="image file (PNG, JPEG, TIFF, ...) or .zarr store"
+    )
     parser.add_argument(
         "-o",
         "--output",
@@ -148,6 +193,7 @@ def build_parser(prog=None) -> argparse.ArgumentParser:
     _add_level_options(parser)
     _add_value_options(parser)
     _add_tracing_options(parser)
+    _add_chunk_options(parser)
     return parser
 
 
@@ -212,6 +258,43 @@ def _add_tracing_options(parser) -> None:
     )
 
 
+def _add_chunk_options(parser) -> None:
+    """--chunks and --progress: tracing a large raster chunk by chunk."""
+    parser.add_argument(
+        "--chunks",
+        type=_chunk_side,
+        default="auto",
+        metavar="N",
+        help="trace chunk by chunk with dask, in chunks of about N x N pixels (a GeoTIFF "
+        "is read window by window, aligned to its internal tiles or strips; a .zarr store "
+        "is always read by chunks); the result is the same; default auto: chunked when "
+        f"the raster has more than {CHUNKED_PIXELS:,} pixels, in chunks of "
+        f"{AUTO_CHUNK_SIDE}; needs dask (the dask extra)",
+    )
+    parser.add_argument(
+        "--progress",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="show dask's progress bar on stderr while tracing chunk by chunk "
+        "(default: when stderr is a terminal)",
+    )
+
+
+def _chunk_side(text: str):
+    """The value of ``--chunks``: ``"auto"`` or a whole number of pixels, at least 2."""
+    if text == "auto":
+        return text
+    try:
+        side = int(text)
+    except ValueError:
+        side = 0
+    if side < 2:
+        raise argparse.ArgumentTypeError(
+            f"must be auto or a whole number of pixels, at least 2; got {text!r}"
+        )
+    return side
+
+
 # ----------------------------------------------------------------------------
 # Reading
 # ----------------------------------------------------------------------------
@@ -223,8 +306,10 @@ class Raster:
 
     Attributes
     ----------
-    values : ndarray of float64, shape (H, W)
-        One value per pixel; NaN where the file has no data.
+    values : ndarray or dask array of float64, shape (H, W)
+        One value per pixel; NaN where the file has no data.  A dask array
+        when the raster is read chunk by chunk (``chunks`` of
+        :func:`read_raster`): its chunks read the file where computed.
     scale : float
         What the stored values were divided by (255, 65535, ...); 1.0 when
         they are used as stored.
@@ -278,8 +363,8 @@ def read_luminance(path) -> np.ndarray:
     return read_raster(path, georeferenced=False).values
 
 
-def read_raster(path, *, raw=False, georeferenced=True) -> Raster:
-    """Read an image file, or a GeoTIFF with its georeferencing, for tracing.
+def read_raster(path, *, raw=False, georeferenced=True, chunks=None) -> Raster:
+    """Read an image file, a GeoTIFF with its georeferencing, or a zarr store, for tracing.
 
     Parameters
     ----------
@@ -291,6 +376,16 @@ def read_raster(path, *, raw=False, georeferenced=True) -> Raster:
         Read a GeoTIFF's transform, CRS and no-data value with rasterio
         (default).  If False, the result has no transform and no CRS, and a
         GeoTIFF is read with Pillow like any TIFF.
+    chunks : int or "auto", optional
+        Read the raster as a dask array in chunks of about ``chunks`` x
+        ``chunks`` pixels (with ``"auto"``: :data:`AUTO_CHUNK_SIDE`, and only
+        for more than :data:`CHUNKED_PIXELS` pixels), so that it can be
+        traced chunk by chunk.  A file rasterio reads is then read window
+        by window, each chunk a whole number of the file's internal tiles
+        or strips; other images are decoded whole and then cut up.  A zarr
+        store (a ``.zarr`` directory) is always read lazily with
+        ``dask.array.from_zarr``, by its own chunks unless ``chunks`` is a
+        number.  Default None: one NumPy array (except for zarr).
 
     Returns
     -------
@@ -302,8 +397,9 @@ def read_raster(path, *, raw=False, georeferenced=True) -> Raster:
         If the file is missing or cannot be decoded, or `raw` is asked of a
         colour image.
     ImportError
-        If Pillow is missing (the ``cli`` extra), or rasterio is missing
-        (the ``raster`` extra) for a georeferenced file.
+        If Pillow is missing (the ``cli`` extra), rasterio is missing
+        (the ``raster`` extra) for a georeferenced file, dask is missing
+        (the ``dask`` extra) for chunks, or zarr for a zarr store.
 
     Notes
     -----
@@ -312,7 +408,8 @@ def read_raster(path, *, raw=False, georeferenced=True) -> Raster:
     images are expanded (with `raw`, their indices are kept), other colour
     spaces converted to RGB, and only the first frame of an animation is
     used.  A TIFF that Pillow cannot decode (float64, some compressions) is
-    read with rasterio where it is installed.
+    read with rasterio where it is installed.  A zarr store holds one 2-D
+    array of values, used as stored (as with `raw`), without georeferencing.
 
     Examples
     --------
@@ -324,8 +421,10 @@ def read_raster(path, *, raw=False, georeferenced=True) -> Raster:
     >>> raster.values.tolist(), raster.stored, raster.transform
     ([[800.0, 1300.0]], '16-bit integers', None)
     """
-    Image = import_optional("PIL.Image", extra="cli", purpose="Reading an image file")
     name = os.fspath(path)
+    if _is_zarr_store(name):
+        return _read_zarr(name, chunks)
+    Image = import_optional("PIL.Image", extra="cli", purpose="Reading an image file")
     try:
         with Image.open(name) as image:
             geotiff = georeferenced and _is_geotiff(image)
@@ -340,11 +439,74 @@ def read_raster(path, *, raw=False, georeferenced=True) -> Raster:
                 f" (rasterio reads more TIFFs: {install_hint('raster')})" if undecoded_tiff else ""
             )
             raise OSError(f"cannot read image {name!r}: {reason}{hint}") from None
-        raster = _read_with_rasterio(name, raw, _why="Pillow cannot decode it")
+        raster = _read_with_rasterio(name, raw, chunks, _why="Pillow cannot decode it")
         return raster if georeferenced else dataclasses.replace(raster, transform=None, crs=None)
     if geotiff:
-        return _read_with_rasterio(name, raw, _why="it is a GeoTIFF")
-    return _raster_of(data, mode, raw, name)
+        return _read_with_rasterio(name, raw, chunks, _why="it is a GeoTIFF")
+    raster = _raster_of(data, mode, raw, name)
+    side = _wanted_side(chunks, raster.values.shape)
+    if side is None:
+        return raster
+    lazy = _dask_array("Tracing an image chunk by chunk").from_array(raster.values, chunks=side)
+    return dataclasses.replace(raster, values=lazy)
+
+
+def _wanted_side(chunks, shape) -> int | None:
+    """The chunk side asked for a raster of `shape`: None to read it into memory."""
+    if chunks is None or (chunks == "auto" and shape[0] * shape[1] <= CHUNKED_PIXELS):
+        return None
+    return AUTO_CHUNK_SIDE if chunks == "auto" else int(chunks)
+
+
+def _aligned_chunks(side: int, block_shape, shape) -> tuple[int, int]:
+    """Chunks of about `side` a side made of whole blocks of the file.
+
+    Along an axis that a block spans whole (the width of a strip), the
+    chunk is `side` long; along the others a multiple of the block.
+
+    >>> _aligned_chunks(1000, (256, 256), (5000, 5000)), _aligned_chunks(100, (8, 640), (90, 640))
+    ((768, 768), (96, 100))
+    """
+    return tuple(
+        min(side, total) if block >= total else max(block, side // block * block)
+        for block, total in zip(block_shape, shape, strict=True)
+    )
+
+
+def _dask_array(purpose: str):
+    return import_optional("dask.array", extra="dask", purpose=purpose)
+
+
+def _is_zarr_store(name: str) -> bool:
+    """A directory named ``*.zarr``, or holding zarr metadata."""
+    if not os.path.isdir(name):
+        return False
+    markers = (".zarray", "zarr.json", ".zgroup")
+    return name.rstrip("/\\").endswith(".zarr") or any(
+        os.path.exists(os.path.join(name, marker)) for marker in markers
+    )
+
+
+def _read_zarr(name: str, chunks) -> Raster:
+    """A zarr store's one 2-D array, lazily, values as stored."""
+    try:
+        import zarr  # noqa: F401 - dask.array.from_zarr needs it
+    except ImportError:
+        raise ImportError(
+            f"Reading the zarr store {name!r} needs zarr; install it with pip install zarr",
+            name="zarr",
+        ) from None
+    da = _dask_array(f"Reading the zarr store {name!r}")
+    try:
+        values = da.from_zarr(name)
+    except Exception as exc:  # noqa: BLE001 - zarr raises its own error types
+        raise OSError(f"cannot read zarr store {name!r}: {' '.join(str(exc).split())}") from None
+    if values.ndim != 2:
+        raise OSError(f"{name!r} holds a {values.ndim}-D array: trace a 2-D one")
+    if isinstance(chunks, int):
+        values = values.rechunk(chunks)
+    stored = _describe_type(values.dtype)
+    return Raster(values.astype(np.float64), 1.0, stored)
 
 
 def _is_geotiff(image) -> bool:
@@ -413,30 +575,90 @@ def _describe_type(dtype) -> str:
     return f"{8 * dtype.itemsize}-bit {kind}"
 
 
-def _read_with_rasterio(name: str, raw: bool, *, _why: str) -> Raster:
-    """Read a raster with rasterio: values, pixel-centre transform, CRS, no data as NaN."""
+def _read_with_rasterio(name: str, raw: bool, chunks=None, *, _why: str) -> Raster:
+    """Read a raster with rasterio: values, pixel-centre transform, CRS, no data as NaN.
+
+    With `chunks` (see :func:`read_raster`) the values are a dask array
+    whose chunks read windows of the file (:class:`_WindowReader`).
+    """
     try:
         rasterio = import_optional("rasterio", extra="raster", purpose=f"Reading {name!r} ({_why})")
     except ImportError as exc:
         hint = "; or pass --pixel-coordinates to trace it in pixels with Pillow"
         raise ImportError(str(exc).rsplit(" (", 1)[0] + hint, name="rasterio") from exc
+    with _rasterio_errors(rasterio, name):
+        with rasterio.open(name) as dataset:
+            corner, crs = tuple(dataset.transform)[:6], dataset.crs
+            shape = (getattr(dataset, "height", 0), getattr(dataset, "width", 0))
+            side = _wanted_side(chunks, shape)
+            if side is None:
+                bands = dataset.read(masked=True)
+            else:  # one pixel, for the type and scale of the values
+                block_shape = dataset.block_shapes[0]
+                bands = dataset.read(masked=True, window=((0, 1), (0, 1)))
+    raster = dataclasses.replace(
+        _raster_of_bands(bands, raw, name), transform=_centre_transform(corner), crs=_crs_text(crs)
+    )
+    if side is None:
+        return raster
+    lazy = _dask_array("Tracing a raster chunk by chunk").from_array(
+        _WindowReader(name, raw, shape),
+        chunks=_aligned_chunks(side, block_shape, shape),
+        asarray=False,
+        lock=False,
+        meta=np.empty((0, 0)),
+    )
+    return dataclasses.replace(raster, values=lazy)
+
+
+@contextlib.contextmanager
+def _rasterio_errors(rasterio, name: str):
+    """rasterio's errors while reading `name` as one-line OSErrors."""
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", rasterio.errors.NotGeoreferencedWarning)
-            with rasterio.open(name) as dataset:
-                bands = dataset.read(masked=True)
-                corner, crs = tuple(dataset.transform)[:6], dataset.crs
+            yield
     except Exception as exc:  # noqa: BLE001 - rasterio raises its own error types
         raise OSError(f"cannot read raster {name!r}: {' '.join(str(exc).split())}") from None
+
+
+def _raster_of_bands(bands, raw: bool, name: str) -> Raster:
+    """The values of rasterio's masked bands (all of a file, or a window), no data as NaN."""
     if bands.shape[0] > 4:
         raise OSError(f"{name!r} has {bands.shape[0]} bands: trace a file with 1 to 4")
     pixels = np.moveaxis(np.ma.getdata(bands), 0, -1)
     missing = np.ma.getmaskarray(bands).any(axis=0)
     mode = {1: "L", 2: "LA", 3: "RGB", 4: "RGBA"}[bands.shape[0]]
-    where = {"transform": _centre_transform(corner), "crs": _crs_text(crs)}
-    raster = _raster_of(pixels, mode, raw, name, **where)
+    raster = _raster_of(pixels, mode, raw, name)
     raster.values[missing] = np.nan
     return raster
+
+
+class _WindowReader:
+    """A raster file read window by window: ``reader[rows, cols]`` are the values there.
+
+    What ``dask.array.from_array`` needs of an array (``shape``, ``dtype``,
+    ``ndim`` and indexing by slices).  Each window opens the file anew, so
+    that threads and processes read at once, and the reader pickles.  The
+    values are those :func:`read_raster` gives for the whole file.
+    """
+
+    def __init__(self, name: str, raw: bool, shape):
+        self.name, self.raw = name, raw
+        self.shape, self.ndim, self.dtype = tuple(shape), 2, np.dtype(np.float64)
+
+    def __getitem__(self, index) -> np.ndarray:
+        rasterio = import_optional("rasterio", extra="raster", purpose=f"Reading {self.name!r}")
+        window = tuple(
+            part.indices(total)[:2] for part, total in zip(index, self.shape, strict=True)
+        )
+        with _rasterio_errors(rasterio, self.name):
+            with rasterio.open(self.name) as dataset:
+                bands = dataset.read(masked=True, window=window)
+        return _raster_of_bands(bands, self.raw, self.name).values
+
+    def __dask_tokenize__(self):
+        return (type(self).__name__, self.name, self.raw, os.stat(self.name).st_mtime_ns)
 
 
 def _centre_transform(corner) -> tuple | None:
@@ -509,12 +731,26 @@ def _requested_levels(args) -> list[float]:
     return levels
 
 
+def _value_range(values) -> tuple[float, float] | None:
+    """The smallest and largest finite value (None if there is none), of an
+    ndarray or, in one pass over its chunks, of a dask array."""
+    if isinstance(values, np.ndarray):
+        finite = values[np.isfinite(values)]
+        return (float(finite.min()), float(finite.max())) if finite.size else None
+    da = _dask_array("Tracing a raster chunk by chunk")
+    finite = da.where(da.isfinite(values), values, np.nan)
+    with warnings.catch_warnings():  # a chunk with no finite value warns
+        warnings.simplefilter("ignore", RuntimeWarning)
+        low, high = da.compute(da.nanmin(finite), da.nanmax(finite))
+    return None if np.isnan(low) else (float(low), float(high))
+
+
 def _range_warnings(raster: Raster, levels, args) -> list[str]:
     """A line for the levels outside the traced values' range (nothing then inside them)."""
-    finite = raster.values[np.isfinite(raster.values)]
-    if finite.size == 0:
+    extent = _value_range(raster.values)
+    if extent is None:
         return ["the image has no finite value: nothing to trace"]
-    low, high = float(finite.min()), float(finite.max())
+    low, high = extent
     if args.bands:
         empty = [
             (a, b) for a, b in zip(levels[:-1], levels[1:], strict=True) if a >= high or b < low
@@ -522,7 +758,7 @@ def _range_warnings(raster: Raster, levels, args) -> list[str]:
         if not empty:
             return []
         names = ", ".join(f"{a:g}..{b:g}" for a, b in empty)
-        hint = _hint(raster, args.invert, [level for band in empty for level in band])
+        hint = _hint(raster, extent, args.invert, [level for band in empty for level in band])
         return [
             f"the bands {names} of --levels are empty: the values lie in {low:g}..{high:g}{hint}"
         ]
@@ -536,18 +772,24 @@ def _range_warnings(raster: Raster, levels, args) -> list[str]:
         if outside:
             verb, them = ("is", "it") if len(outside) == 1 else ("are", "them")
             listed = ", ".join(f"{v:g}" for v in outside)
-            hint = _hint(raster, args.invert, outside)
+            hint = _hint(raster, extent, args.invert, outside)
             lines.append(f"{option} {listed} {verb} {words} pixel is above {them}{hint}")
     return lines
 
 
-def _hint(raster: Raster, inverted: bool, outside) -> str:
-    """Which values were traced; and --raw, for a level beyond 0..1 among the stored values."""
+def _hint(raster: Raster, extent, inverted: bool, outside) -> str:
+    """Which values were traced; and --raw, for a level beyond 0..1 among the stored values.
+
+    `extent` is the traced values' (min, max); the stored ones follow from
+    it (``value * scale``, or ``(1 - value) * scale`` inverted: monotonic,
+    so the extremes of the stored values, rounding included).
+    """
     if raster.scale == 1.0:
         return f" (values as stored, {raster.stored})"
-    values = raster.values[np.isfinite(raster.values)]
-    stored = ((1.0 - values) if inverted else values) * raster.scale
-    low, high = float(stored.min()), float(stored.max())
+    if inverted:
+        low, high = (1.0 - extent[1]) * raster.scale, (1.0 - extent[0]) * raster.scale
+    else:
+        low, high = extent[0] * raster.scale, extent[1] * raster.scale
     text = f" (values were scaled to 0..1 from {raster.stored}, stored {low:g}..{high:g}"
     if any(low <= level < high and not 0 <= level <= 1 for level in outside):
         text += "; use --raw to trace the stored values"
@@ -711,13 +953,27 @@ def _trace(args) -> tuple[str, list[str]]:
             "--invert flips scaled values (1 - value) and has no meaning with --raw: "
             "trace the stored values at your level, or drop --raw"
         )
-    raster = read_raster(args.input, raw=args.raw, georeferenced=args.georeferenced)
+    raster = read_raster(
+        args.input, raw=args.raw, georeferenced=args.georeferenced, chunks=args.chunks
+    )
     if args.invert:
         raster = dataclasses.replace(raster, values=1.0 - raster.values)
-    notes = _range_warnings(raster, levels, args)
-    result = _contour(raster.values, levels, args)
-    _write(args.output, kind, result, args, raster)
+    with _progress_bar(args.progress, chunked=not isinstance(raster.values, np.ndarray)):
+        notes = _range_warnings(raster, levels, args)
+        result = _contour(raster.values, levels, args)
+        _write(args.output, kind, result, args, raster)
     return _summary(args.output, result, args), notes
+
+
+def _progress_bar(wanted, *, chunked: bool):
+    """dask's progress bar on stderr for a chunked run, if `wanted` (None: if
+    stderr is a terminal); else a context that does nothing."""
+    if not chunked or not (sys.stderr.isatty() if wanted is None else wanted):
+        return contextlib.nullcontext()
+    diagnostics = import_optional(
+        "dask.diagnostics", extra="dask", purpose="Showing the progress of a chunked run"
+    )
+    return diagnostics.ProgressBar(out=sys.stderr)
 
 
 def _write(path: str, kind: str, result, args, raster: Raster) -> None:
