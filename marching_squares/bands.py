@@ -271,8 +271,10 @@ class _Rings:
 
     def copy_runs(self, starts, stops, out) -> None:
         """Write the vertices at positions ``start:stop`` of each run, one run
-        after another, into `out`: slice by slice when the runs are few."""
-        if starts.size > 64:
+        after another, into `out`: slice by slice when the runs are few or
+        long (a band's untouched rings are a few hundred runs of thousands
+        of vertices), else with one gather."""
+        if starts.size > 64 and len(out) < 256 * starts.size:
             index = self._index(_positions(starts, stops - starts))
             np.take(self.source, index, axis=0, out=out, mode="clip")
             return
