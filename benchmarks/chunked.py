@@ -13,7 +13,7 @@ Run from a checkout (the repository root is put on ``sys.path``)::
 (``marching_squares(image, iso)``), through dask's threaded scheduler with 1
 and 2 workers for several chunk sizes (``da.from_array(image, chunks=c)``,
 the array already in memory, so only contouring is timed; the engine splits
-chunks over ``MAX_CHUNK_SIDE`` = 1024 a side), and by
+chunks over ``MAX_CHUNK_SIDE`` = 2048 a side), and by
 contourpy's ``threaded`` algorithm with 2 threads (the peer).  The tools are
 interleaved, the order rotated every repeat; the median is reported.
 

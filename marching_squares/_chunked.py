@@ -703,7 +703,7 @@ def _checked_array(array):
 
 
 #: The longest side of a tile's chunk: larger chunks are split (see :func:`_split_chunks`).
-MAX_CHUNK_SIDE = 1024
+MAX_CHUNK_SIDE = 2048
 
 
 def _chunk_parts(sizes, longest: int) -> tuple[int, ...]:
@@ -724,12 +724,14 @@ def _chunk_parts(sizes, longest: int) -> tuple[int, ...]:
 def _split_chunks(array, longest: int | None = None):
     """The array with chunks no longer than `longest` a side (only split, never merged).
 
-    `longest` defaults to :data:`MAX_CHUNK_SIDE`.  A chunk of a few
-    thousand pixels a side would be one task: split, it
-    gives every worker a share, and each tile's ring traversal (SciPy's
-    depth-first search, which holds the GIL and runs fastest on graphs
-    that fit the cache) stays short.  The result does not depend on the
-    chunking.
+    `longest` defaults to :data:`MAX_CHUNK_SIDE`.  An array of one large
+    chunk (``dask.array.from_array``'s default for a 4096 x 4096 float64
+    image) would be one task: split, it gives every worker a share, and
+    each tile's ring traversal (SciPy's depth-first search, which holds
+    the GIL and runs faster on graphs that fit the cache) is shorter.
+    The limit is not lower because every tile costs a fixed overhead and
+    adds to the fragments the stitch joins.  The result does not depend
+    on the chunking.
     """
     longest = MAX_CHUNK_SIDE if longest is None else longest
     chunks = tuple(_chunk_parts(sizes, longest) for sizes in array.chunks)
