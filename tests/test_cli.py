@@ -92,6 +92,15 @@ def test_trace_help_documents_the_dem_options():
     assert "exit status" in result.stdout
 
 
+def test_trace_help_documents_chunked_tracing():
+    from marching_squares import trace
+
+    text = " ".join(run("trace", "--help").stdout.split())
+    for option in ("--chunks N", "--progress, --no-progress", ".zarr", "window by window"):
+        assert option in text, option
+    assert f"{trace.CHUNKED_PIXELS:,} pixels" in text and f"{trace.AUTO_CHUNK_SIDE}" in text
+
+
 def test_trace_in_process_through_the_main_command(tmp_path, capsys):
     """``marching-squares trace`` forwards its arguments: a 16-bit DEM traced --raw."""
     np = pytest.importorskip("numpy")
