@@ -11,13 +11,21 @@ holds the two equal.
 from __future__ import annotations
 
 import functools
+from typing import NamedTuple
 
 import numpy as np
 
 from .blocks import blocks
 from .edge_codes import EDGE_TABLES, cell_of, entry_of
 
-__all__ = ["place_vertices", "edge_pixels", "edge_fraction", "QUIET"]
+__all__ = [
+    "place_vertices",
+    "place_vertices_in_frame",
+    "PlacedVertices",
+    "edge_pixels",
+    "edge_fraction",
+    "QUIET",
+]
 
 #: The floating point errors that :func:`edge_fraction` expects and handles.
 QUIET = {"invalid": "ignore", "divide": "ignore", "over": "ignore"}
@@ -78,7 +86,7 @@ def place_vertices(code, order, flat_values, invalid, iso, interpolate, width, h
 
     Parameters
     ----------
-    code : ndarray of int64, shape (E,)
+    code : ndarray of int64, shape (E,), or :class:`.edge_codes.SplitCodes`
         The edges as edge codes (:mod:`.edge_codes`).
     order : ndarray of int, shape (N,)
         The edges ring after ring.
@@ -102,37 +110,144 @@ def place_vertices(code, order, flat_values, invalid, iso, interpolate, width, h
 
     Notes
     -----
+    The image's own frame: :func:`place_vertices_in_frame` with its
+    defaults, of whose four results this returns the first three.
+    """
+    placed = place_vertices_in_frame(
+        code, order, flat_values, invalid, iso, interpolate, width, height
+    )
+    return placed.vertices, placed.near_centre, placed.on_padding
+
+
+class PlacedVertices(NamedTuple):
+    """The results of :func:`place_vertices_in_frame`."""
+
+    vertices: np.ndarray
+    near_centre: np.ndarray
+    on_padding: np.ndarray
+    on_cut: np.ndarray | None
+
+
+def place_vertices_in_frame(
+    code,
+    order,
+    flat_values,
+    invalid,
+    iso,
+    interpolate,
+    width,
+    height,
+    *,
+    origin=(0, 0),
+    image_shape=None,
+    cut_sides=None,
+) -> PlacedVertices:
+    """Step 4 for an image that may be a tile of a larger one.
+
+    Parameters
+    ----------
+    code, order, flat_values, invalid, iso, interpolate, width, height
+        As for :func:`place_vertices`, for the tile.
+    origin : (int, int), optional
+        (row, column) of the tile's first pixel in the larger image, whose
+        frame the vertices are placed in: the coordinates are
+        ``t * step + (column + origin column)`` (and row), the very
+        operations of the whole image's call, so the same bits.
+    image_shape : (int, int), optional
+        (H, W) of the larger image, whose size sets the pixel-centre
+        tolerance, as it does for the whole image; default the tile's own.
+    cut_sides : (bool, bool, bool, bool), optional
+        Which sides of the tile (top, bottom, left, right) are cuts through
+        the larger image rather than its border.
+
+    Returns
+    -------
+    PlacedVertices
+        `vertices`, `near_centre` and `on_padding` as for
+        :func:`place_vertices`, and `on_cut`: where the vertex's outside
+        pixel is padding beyond one of the `cut_sides` (None when no side
+        is cut).
+
+    Notes
+    -----
     The edges are taken in blocks of ring positions that fit the CPU cache:
     each block's temporaries stay there instead of streaming full-size
-    arrays through memory, and only the three results are full size.
+    arrays through memory, and only the results are full size.
+
+    Examples
+    --------
+    >>> from marching_squares._kernel.edge_codes import ENTRY_BITS, entry_index
+    >>> cell = 1 * 4 + 1   # corner D of the padded 4 x 4 mask's middle cell
+    >>> code = np.array([cell << ENTRY_BITS | entry_index(14)])   # only A inside
+    >>> values = np.array([1.0, 1.0, 3.0, 1.0])   # a 2 x 2 tile, A = 3, iso 2
+    >>> placed = place_vertices_in_frame(
+    ...     code, np.array([0]), values, None, 2.0, True, 2, 2, origin=(10, 20)
+    ... )
+    >>> placed.vertices.tolist(), placed.on_cut is None
+    ([[20.0, 10.5]], True)
     """
     n_vertices = order.size
-    vertices = np.empty((n_vertices, 2))
-    near_centre = np.empty(n_vertices, dtype=bool)
-    on_padding = np.empty(n_vertices, dtype=bool)
-    tables = vertex_tables(width)
-    tolerance = _CENTRE_TOLERANCE * (max(width, height) + 1)
+    placed = PlacedVertices(
+        np.empty((n_vertices, 2)),
+        np.empty(n_vertices, dtype=bool),
+        np.empty(n_vertices, dtype=bool),
+        None if cut_sides is None or not any(cut_sides) else np.zeros(n_vertices, dtype=bool),
+    )
+    frame_height, frame_width = (height, width) if image_shape is None else image_shape
+    tolerance = _CENTRE_TOLERANCE * (max(frame_width, frame_height) + 1)
+    row0, col0 = origin
+    tile = _Tile(width, height, row0, col0, cut_sides, vertex_tables(width))
     with np.errstate(**QUIET):  # type: ignore[arg-type]  # the NaN and inf edge_fraction handles
         for block in blocks(n_vertices):
             edges = order[block].astype(np.intp)  # NumPy's take converts other indices slowly
-            padding = on_padding[block]
-            flat_out, flat_in, row, col, entry = edge_pixels(
-                code.take(edges), tables, width, height, padding
+            t, row, col, entry = _crossing_fractions(
+                code.take(edges), flat_values, invalid, iso, interpolate, tile, placed, block
             )
-            value_in = flat_values.take(flat_in).astype(np.float64, copy=False)
-            value_out = flat_values.take(flat_out).astype(np.float64, copy=False)
-            if padding.any():
-                value_out[padding] = np.nan  # padding: the vertex goes on the valid pixel
-            if invalid is not None:
-                value_out[invalid.reshape(-1)[flat_out]] = np.nan
-            t = edge_fraction(value_out, value_in, iso, interpolate)
-            x, y = vertices[block, 0], vertices[block, 1]
-            np.multiply(t, tables["in_dcol"].take(entry), out=x)
-            x += col
-            np.multiply(t, tables["in_drow"].take(entry), out=y)
-            y += row
-            near_pixel_centre(t, tolerance, out=near_centre[block])
-    return vertices, near_centre, on_padding
+            x, y = placed.vertices[block, 0], placed.vertices[block, 1]
+            np.multiply(t, tile.tables["in_dcol"].take(entry), out=x)
+            x += col if tile.col0 == 0 else col + tile.col0
+            np.multiply(t, tile.tables["in_drow"].take(entry), out=y)
+            y += row if tile.row0 == 0 else row + tile.row0
+            near_pixel_centre(t, tolerance, out=placed.near_centre[block])
+    return placed
+
+
+class _Tile(NamedTuple):
+    """What :func:`place_vertices_in_frame` knows of the tile, for each block."""
+
+    width: int
+    height: int
+    row0: int
+    col0: int
+    cut_sides: tuple | None
+    tables: dict
+
+
+def _crossing_fractions(code, flat_values, invalid, iso, interpolate, tile, placed, block):
+    """For one block of edges: t, and the outside pixel's row, column and table entry.
+
+    Fills ``placed.on_padding[block]`` and, where sides are cut,
+    ``placed.on_cut[block]``.
+    """
+    padding = placed.on_padding[block]
+    flat_out, flat_in, row, col, entry = edge_pixels(
+        code, tile.tables, tile.width, tile.height, padding
+    )
+    value_in = flat_values.take(flat_in).astype(np.float64, copy=False)
+    value_out = flat_values.take(flat_out).astype(np.float64, copy=False)
+    if padding.any():
+        value_out[padding] = np.nan  # padding: the vertex goes on the valid pixel
+        if placed.on_cut is not None:
+            top, bottom, left, right = tile.cut_sides
+            placed.on_cut[block] = padding & (
+                ((row < 0) & top)
+                | ((row >= tile.height) & bottom)
+                | ((col < 0) & left)
+                | ((col >= tile.width) & right)
+            )
+    if invalid is not None:
+        value_out[invalid.reshape(-1)[flat_out]] = np.nan
+    return edge_fraction(value_out, value_in, iso, interpolate), row, col, entry
 
 
 @functools.lru_cache(maxsize=16)
