@@ -22,6 +22,7 @@ from hypothesis import strategies as st
 from marching_squares import SaddleRule, marching_squares
 from marching_squares import _chunked as chunked_engine
 from marching_squares._chunked import (
+    _ranges,
     _split_chunks,
     _tiles,
     contour_chunked,
@@ -364,6 +365,13 @@ def test_empty_chunks_are_skipped(smooth_field):
     lazy = da.from_array(image, chunks=((3, 0, 6), (4, 0, 0, 6)))
     got = contour_chunked(lazy, 0.0, interpolate=True, pad=True, saddle=SaddleRule.MEAN)
     assert_same_result(marching_squares(image, 0.0), got)
+
+
+@given(st.lists(st.tuples(st.integers(0, 50), st.integers(0, 6)), max_size=8))
+def test_ranges_list_every_range_in_turn(ranges):
+    starts, lengths = [s for s, _ in ranges], [n for _, n in ranges]
+    expected = [k for start, n in ranges for k in range(start, start + n)]
+    assert _ranges(starts, lengths).tolist() == expected
 
 
 def test_large_chunks_are_split_into_nearly_equal_parts():
