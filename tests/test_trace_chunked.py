@@ -209,3 +209,17 @@ def test_zarr_store_equals_its_values_in_memory(tmp_path, capsys):
     assert trace([store, "--iso", "1000", "--chunks", "20", "-o", output], capsys)[0] == 0
     ((_, polygons),) = canonical_features(output)
     assert polygons == canonical_polygons(to_geojson(marching_squares(values, 1000.0)))
+
+
+def test_chunks_without_dask_is_one_line_naming_the_extra(tiled_geotiff, tmp_path, capsys):
+    import sys
+
+    with pytest.MonkeyPatch.context() as patch:
+        for name in [name for name in sys.modules if name.split(".")[0] == "dask"]:
+            patch.delitem(sys.modules, name)
+        patch.setitem(sys.modules, "dask", None)  # import dask raises ImportError
+        code, out, err = trace(
+            [tiled_geotiff, "--raw", "--chunks", "16", "-o", tmp_path / "o.svg"], capsys
+        )
+    assert code == 1 and out == "" and err.count("\n") == 1
+    assert 'pip install "marching-squares[dask]"' in err
