@@ -112,9 +112,13 @@ def contour(values, invalid, iso, rule, interpolate, pad, on_step) -> Contours:
             near_centre[index],
             order[index],
         )
+        del index
+    del on_padding
     on_step("border")
     centre_at = centre_positions(vertices, near_centre)
+    del near_centre
     centre_pixels = pixel_pairs(code.take(order[centre_at]), width, height)
+    del code, order  # the clean-up needs neither
     kept, offsets, closed = clean_rings(vertices, centre_at, offsets, closed, width, height)
     if kept is not None:
         vertices = compact(vertices, kept)
