@@ -13,7 +13,7 @@ import numpy as np
 __all__ = ["split_at_border"]
 
 
-def split_at_border(offsets, on_border):
+def split_at_border(offsets, on_border, dropped=None):
     """Cut closed rings open where they run along the padding.
 
     Parameters
@@ -22,6 +22,10 @@ def split_at_border(offsets, on_border):
         Ring boundaries of vertices stored ring after ring.
     on_border : ndarray of bool, shape (N,)
         True for vertices on a grid edge to a padding pixel.
+    dropped : ndarray of bool, shape (R,), optional
+        Rings that leave no chains at all: those the padded result drops
+        (:func:`.cleanup.collapsed_rings`), so that the unpadded result is
+        the padded one cut at the border.
 
     Returns
     -------
@@ -45,11 +49,17 @@ def split_at_border(offsets, on_border):
     ...     np.array([False, True, True, False, False, False]))
     >>> index.tolist(), offs.tolist(), closed.tolist()
     ([3, 4, 5, 0], [0, 4], [False])
+    >>> split_at_border(np.array([0, 2, 5]), np.array([False, False, True, False, False]),
+    ...                 np.array([True, False]))[0].tolist()
+    [3, 4]
     """
     offsets = np.asarray(offsets, dtype=np.int64)
     on_border = np.asarray(on_border, dtype=bool)
     n = on_border.size
     starts, lengths = offsets[:-1], np.diff(offsets)
+    if dropped is not None and np.any(dropped):
+        # A dropped ring is cut everywhere: no vertex of it is kept.
+        on_border = on_border | np.repeat(np.asarray(dropped, dtype=bool), lengths)
     # The rings that touch the border, and the first border vertex of each.
     border_positions = np.flatnonzero(on_border)  # sorted, so grouped by ring
     border_rings = np.searchsorted(offsets, border_positions, side="right") - 1

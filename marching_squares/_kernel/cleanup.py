@@ -10,11 +10,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._rings import ring_of_vertex, signed_areas, successors
+from .._rings import ring_of_vertex, signed_areas, successors, zero_area_rings
 
 __all__ = [
     "centre_positions",
     "clean_rings",
+    "collapsed_rings",
     "compact",
     "kept_positions",
     "remove_spikes",
@@ -34,7 +35,7 @@ def centre_positions(vertices, near_centre) -> np.ndarray:
     return near_index[np.all(near_xy == np.rint(near_xy), axis=1)]
 
 
-def clean_rings(vertices, candidates, offsets, closed, width, height):
+def clean_rings(vertices, candidates, offsets, closed, width, height, *, drop_flat=False):
     """Merge consecutive coincident vertices and drop collapsed rings.
 
     Parameters are the vertices ring after ring, (N, 2) as (x, y), the
@@ -47,12 +48,75 @@ def clean_rings(vertices, candidates, offsets, closed, width, height):
     Two vertices can only coincide on a pixel centre (values equal to iso,
     border closure, missing pixels): distinct grid edges have disjoint
     interiors.  So only the `candidates` are examined, each identified by
-    its pixel.  Closed rings need three distinct vertices, open chains two.
+    its pixel.  Closed rings need three distinct vertices, open chains two;
+    with `drop_flat`, closed rings also need a non-zero area
+    (:func:`_flat_rings`), as the polygon contract says.  (The kernel passes
+    it once the reference's clean-up drops such rings too: the two must
+    agree, tests/test_kernel_matches_reference.py.)
+
+    Examples
+    --------
+    >>> strip = np.array([[2.0, 0.0], [2.0, 1.0], [2.0, 2.0], [2.0, 1.0]])
+    >>> args = strip, np.arange(4), np.array([0, 4]), np.array([True]), 5, 3
+    >>> clean_rings(*args)[1].tolist(), clean_rings(*args, drop_flat=True)[1].tolist()
+    ([0, 4], [0])
     """
     n = len(vertices)
     if candidates.size == 0:
         return None, offsets, closed
-    on_centre = np.zeros(n, dtype=bool)
+    survival = _survival(vertices, candidates, offsets, closed, width, height, drop_flat)
+    ring, duplicate, alive, closed = survival
+    if not duplicate.any() and alive.all():
+        return None, offsets, closed
+
+    # Removed: the duplicates, and every vertex of a collapsed ring.  Their
+    # number is usually tiny, so the kept vertices are copied as blocks.
+    lengths = np.diff(offsets)
+    dead = np.flatnonzero(~alive)
+    duplicate &= alive[ring]  # a collapsed ring goes whole
+    removed_per_ring = np.bincount(ring[duplicate], minlength=lengths.size)
+    removed_per_ring[dead] = lengths[dead]
+    new_lengths = (lengths - removed_per_ring)[alive]
+    new_offsets = np.zeros(new_lengths.size + 1, dtype=np.int64)
+    np.cumsum(new_lengths, out=new_offsets[1:])
+    # Removed positions as sorted half-open intervals [start, stop).
+    starts = np.concatenate([candidates[duplicate], offsets[dead]])
+    stops = np.concatenate([candidates[duplicate] + 1, offsets[dead + 1]])
+    by_start = np.argsort(starts, kind="stable")
+    kept = _complement_intervals(starts[by_start], stops[by_start], n)
+    return kept, new_offsets, closed[alive]
+
+
+def collapsed_rings(vertices, candidates, offsets, width, height) -> np.ndarray:
+    """The closed rings that :func:`clean_rings` drops, as a mask over the rings.
+
+    For ``pad=False``: the unpadded result is the padded one cut at the
+    border, so a ring the padded result drops (fewer than three distinct
+    vertices, or zero area) must leave no pieces either; the kernel finds
+    these rings before it cuts (:func:`.border.split_at_border`, `dropped`).
+    Parameters as for :func:`clean_rings`, every ring closed.
+
+    Examples
+    --------
+    >>> strip = np.array([[2.0, 0.0], [2.0, 1.0], [2.0, 2.0], [2.0, 1.0]])
+    >>> collapsed_rings(strip, np.arange(4), np.array([0, 4]), 5, 3).tolist()
+    [True]
+    """
+    offsets = np.asarray(offsets, dtype=np.int64)
+    closed = np.ones(offsets.size - 1, dtype=bool)
+    if candidates.size == 0:
+        return ~closed
+    return ~_survival(vertices, candidates, offsets, closed, width, height, True)[2]
+
+
+def _survival(vertices, candidates, offsets, closed, width, height, drop_flat):
+    """``(ring, duplicate, alive, closed)`` of :func:`clean_rings`' candidates.
+
+    `ring` is the ring of each candidate, `duplicate` whether it repeats the
+    vertex before it, `alive` which rings survive, `closed` the rings closed
+    once an open chain that returns to its start is closed.
+    """
+    on_centre = np.zeros(len(vertices), dtype=bool)
     on_centre[candidates] = True
 
     def centre_pixel(position):
@@ -93,24 +157,32 @@ def clean_rings(vertices, candidates, offsets, closed, width, height):
         key = np.unique(ring[pick] * stride + pixel[pick])
         distinct = off_centre + np.bincount(key // stride, minlength=lengths.size)
         alive &= distinct >= need
-    if not duplicate.any() and alive.all():
-        return None, offsets, closed
+    if drop_flat:
+        alive &= ~_flat_rings(vertices, offsets, alive & closed & (centre_count > 0))
+    return ring, duplicate, alive, closed
 
-    # Removed: the duplicates, and every vertex of a collapsed ring.  Their
-    # number is usually tiny, so the kept vertices are copied as blocks.
-    dead = np.flatnonzero(~alive)
-    duplicate &= alive[ring]  # a collapsed ring goes whole
-    removed_per_ring = np.bincount(ring[duplicate], minlength=lengths.size)
-    removed_per_ring[dead] = lengths[dead]
-    new_lengths = (lengths - removed_per_ring)[alive]
-    new_offsets = np.zeros(new_lengths.size + 1, dtype=np.int64)
-    np.cumsum(new_lengths, out=new_offsets[1:])
-    # Removed positions as sorted half-open intervals [start, stop).
-    starts = np.concatenate([candidates[duplicate], offsets[dead]])
-    stops = np.concatenate([candidates[duplicate] + 1, offsets[dead + 1]])
-    by_start = np.argsort(starts, kind="stable")
-    kept = _complement_intervals(starts[by_start], stops[by_start], n)
-    return kept, new_offsets, closed[alive]
+
+def _flat_rings(vertices, offsets, suspect) -> np.ndarray:
+    """Which of the `suspect` rings have zero area (a mask over all rings).
+
+    Only rings with a vertex on a pixel centre can: a ring's piece of a cell
+    (the inside corners and the crossings of the cell's sides) has a
+    positive area unless a crossing lies on a corner, and a ring bounds the
+    pieces beside it.  Such rings (a strip of pixels one wide between
+    missing pixels, or of pixels exactly at iso) are measured exactly
+    (:func:`~marching_squares._rings.zero_area_rings`), the duplicates
+    included: they add nothing to an area.
+    """
+    flat = np.zeros(suspect.size, dtype=bool)
+    rings = np.flatnonzero(suspect)
+    if rings.size:
+        starts, stops = offsets[rings], offsets[rings + 1]
+        lengths = stops - starts
+        picked = np.repeat(starts - np.cumsum(lengths) + lengths, lengths)
+        picked += np.arange(picked.size)
+        local_offsets = np.concatenate([[0], np.cumsum(lengths)])
+        flat[rings] = zero_area_rings(vertices[picked], local_offsets)
+    return flat
 
 
 def _before_trailing_run(dropped, last):
