@@ -26,8 +26,11 @@ sorted once:
    The strip is inside iff one of its ends is the centre of an inside pixel
    (read from ``cases``), and that says which of the two opposite edges is
    on the left.
-3. All crossings of all lines are sorted at once (one ``argsort`` of a float
-   key, refined exactly where keys are within rounding error).  The first
+3. The crossings are sorted line by line, top to bottom (an ``argsort`` of a
+   float key, refined exactly where keys are within rounding error, over a
+   chunk of whole lines at a time, so that the order of all crossings is
+   never held at once; only one int64 per crossing, its line and edge, is
+   kept for all lines).  The first
    crossing of ring *k* in that order is its leftmost crossing on its
    topmost line; the open interval just to its left touches ring *k* from
    outside, and the crossing just before it, of ring *j*, bounds the same
@@ -51,7 +54,8 @@ sorted once:
 5. "Same parent as *j*" links are resolved by pointer jumping, and depths by
    list ranking: O(log R) vectorized passes, no Python loop per ring.
 
-Cost: O(N log N) time and O(N) memory for N vertices (the sort dominates),
+Cost: O(N log N) time and O(N) memory for N vertices (the sort dominates;
+about 8 bytes per crossing, nothing else per vertex over all N at once),
 whatever the number or the nesting of the rings.  Rings that touch each other
 or themselves at a pixel centre (values exactly at iso, missing pixels) are
 handled exactly by step 2 and the topological rule of step 3: the parent is
