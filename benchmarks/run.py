@@ -135,8 +135,8 @@ def _load_ours_dask(threads: int) -> Callable[[], Callable]:
         function = importlib.import_module("marching_squares").marching_squares
 
         def run(image, iso):
-            # Eight chunks a side (two threads): 64 tiles keep both threads busy,
-            # and each tile's ring traversal (which holds the GIL) fits the cache.
+            # Four chunks a side (two threads): 16 tiles keep both threads busy;
+            # fewer tiles than that, and one thread may wait for the other's last.
             lazy = da.from_array(image, chunks=dask_chunk_side(image.shape, threads))
             with dask.config.set(scheduler="threads", num_workers=threads):
                 return function(lazy, iso, saddle="mean")
@@ -147,12 +147,12 @@ def _load_ours_dask(threads: int) -> Callable[[], Callable]:
 
 
 def dask_chunk_side(shape, threads: int) -> int:
-    """The chunk side of the dask tool: ``4 * threads`` chunks along the longer side.
+    """The chunk side of the dask tool: ``2 * threads`` chunks along the longer side.
 
     >>> dask_chunk_side((4096, 4096), 2)
-    512
+    1024
     """
-    return max(2, -(-max(shape) // (4 * threads)))
+    return max(2, -(-max(shape) // (2 * threads)))
 
 
 def _count_ours(result):
@@ -464,7 +464,7 @@ def make_tools(threads: int, blog_max_size: int) -> list[Tool]:
         Tool(
             "ours-dask-threaded",
             "marching_squares(dask.array.from_array(image, "
-            f"chunks=ceil(side / {4 * threads})), iso) in "
+            f"chunks=ceil(side / {2 * threads})), iso) in "
             f'dask.config.set(scheduler="threads", num_workers={threads})',
             "ours",
             _load_ours_dask(threads),

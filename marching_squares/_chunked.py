@@ -282,8 +282,81 @@ def _kernel_rings(values, invalid, iso, rule):
     saddle_at, joined = saddle_joins(cases, cells, flat_values, invalid, iso, rule, width + 2)
     code = _edge_codes(cells, cases, saddle_at, joined)
     successor = link_edges(code, cells, width + 2)
-    order, offsets = glue_cycles(successor, ring_seeds(cases, code, saddle_at))
+    order, offsets = _glue_runs(successor, ring_seeds(cases, code, saddle_at))
     return code, order, offsets
+
+
+def _glue_runs(successor, seeds):
+    """The rings of the permutation `successor`, as :func:`._kernel.gluing.glue_cycles`
+    finds them, but with less of the work holding the GIL.
+
+    Where a ring runs along a row of cells its edges have consecutive
+    numbers (``successor[i] == i + 1``, or ``i - 1`` leftwards): about half
+    of all edges.  Such runs are contracted to one node each by NumPy calls
+    (which release the GIL), the depth-first search of ``glue_cycles``
+    (which holds it) walks the permutation of the runs, half as long, and
+    the runs are expanded again.  Each ring starts at the first edge of a
+    run that holds a seed; the chunked result leaves ring order and start
+    free.
+    """
+    if successor.size < 2:
+        return glue_cycles(successor, seeds)
+    run_of, heads, tails, descending, lengths = _runs(successor)
+    seed_runs = run_of.take(seeds)
+    once = np.ones(seed_runs.size, dtype=bool)
+    once[1:] = seed_runs[1:] != seed_runs[:-1]  # seeds are sorted, so are their runs
+    run_order, run_offsets = glue_cycles(run_of.take(successor.take(tails)), seed_runs[once])
+    sizes = lengths.take(run_order)
+    order = _expanded_runs(heads.take(run_order), descending.take(run_order), sizes)
+    ends = np.cumsum(sizes)
+    offsets = np.zeros(run_offsets.size, dtype=np.int64)
+    offsets[1:] = ends[run_offsets[1:] - 1]
+    return order, offsets
+
+
+def _runs(successor):
+    """The maximal runs of consecutive edge numbers that `successor` walks up or down.
+
+    Returns each edge's run (int32) and, per run, its first and last edge
+    in walking order, whether it walks down, and its length.  Two edges that
+    follow each other both ways (a cycle of two) are kept apart.
+    """
+    n = successor.size
+    below = np.arange(n - 1, dtype=successor.dtype)
+    backward = successor[1:] == below  # edge i + 1 is followed by edge i
+    below += 1
+    joined = backward != (successor[:-1] == below)
+    new_run = np.empty(n, dtype=bool)
+    new_run[0] = True
+    np.logical_not(joined, out=new_run[1:])
+    run_of = np.cumsum(new_run, dtype=np.int32)
+    run_of -= 1
+    firsts = np.flatnonzero(new_run)
+    lengths = np.diff(firsts, append=n)
+    descending = np.zeros(firsts.size, dtype=bool)
+    long_runs = np.flatnonzero(lengths > 1)
+    descending[long_runs] = backward[firsts[long_runs]]
+    last = lengths - 1
+    heads = firsts + np.where(descending, last, 0)
+    tails = firsts + np.where(descending, 0, last)
+    return run_of, heads, tails, descending, lengths
+
+
+def _expanded_runs(heads, descending, sizes) -> np.ndarray:
+    """The edges of runs one after another: ``head, head +- 1, ...`` for each run.
+
+    A running sum of steps (+1 or -1 within a run, the jump to the next
+    run's head at its start), as :func:`_ranges` does.
+    """
+    step = np.where(descending, -1, 1)
+    starts = np.cumsum(sizes) - sizes
+    steps = np.zeros(int(sizes.sum()), dtype=np.int64)
+    steps[starts[1:]] = step[1:] - step[:-1]
+    steps[0] = step[0]
+    np.cumsum(steps, out=steps)  # the step within each run
+    steps[starts[1:]] = heads[1:] - (heads[:-1] + step[:-1] * (sizes[:-1] - 1))
+    steps[0] = heads[0]
+    return np.cumsum(steps, out=steps)
 
 
 def _fragments(vertices, in_touched, cut, on_centre, rings, internal, tile):

@@ -22,12 +22,14 @@ from hypothesis import strategies as st
 from marching_squares import SaddleRule, marching_squares
 from marching_squares import _chunked as chunked_engine
 from marching_squares._chunked import (
+    _glue_runs,
     _ranges,
     _split_chunks,
     _tiles,
     contour_chunked,
     contour_chunked_levels,
 )
+from marching_squares._kernel.gluing import glue_cycles
 
 da = pytest.importorskip("dask.array")
 dask = pytest.importorskip("dask")
@@ -365,6 +367,37 @@ def test_empty_chunks_are_skipped(smooth_field):
     lazy = da.from_array(image, chunks=((3, 0, 6), (4, 0, 0, 6)))
     got = contour_chunked(lazy, 0.0, interpolate=True, pad=True, saddle=SaddleRule.MEAN)
     assert_same_result(marching_squares(image, 0.0), got)
+
+
+@st.composite
+def permutations_with_runs(draw):
+    """A permutation whose cycles each take a block of consecutive numbers and walk
+    it up, down (runs, as the kernel's rings along rows of cells) or shuffled."""
+    sizes = draw(st.lists(st.integers(1, 9), min_size=1, max_size=12))
+    blocks = np.split(np.arange(sum(sizes)), np.cumsum(sizes)[:-1])
+    successor = np.empty(sum(sizes), dtype=np.int32)
+    seeds = []
+    for block in blocks:
+        how = draw(st.sampled_from(["up", "down", "shuffled"]))
+        walk = {"up": block, "down": block[::-1]}.get(how)
+        if walk is None:
+            walk = np.array(draw(st.permutations(block.tolist())))
+        successor[walk] = np.roll(walk, -1)
+        seeds.append(int(walk[draw(st.integers(0, len(walk) - 1))]))
+    return successor, np.array(sorted(seeds))
+
+
+@settings(max_examples=60, deadline=None)
+@given(permutations_with_runs())
+def test_glue_runs_finds_every_cycle(problem):
+    successor, seeds = problem
+    order, offsets = _glue_runs(successor, seeds)
+    assert sorted(order.tolist()) == list(range(successor.size))
+    expected_order, expected_offsets = glue_cycles(successor, seeds)
+    assert sorted(np.diff(offsets).tolist()) == sorted(np.diff(expected_offsets).tolist())
+    for start, stop in zip(offsets[:-1], offsets[1:], strict=True):
+        ring = order[start:stop]
+        assert np.array_equal(successor[ring], np.roll(ring, -1))
 
 
 @given(st.lists(st.tuples(st.integers(0, 50), st.integers(0, 6)), max_size=8))
