@@ -158,23 +158,34 @@ def _survival(vertices, candidates, offsets, closed, width, height, drop_flat):
         distinct = off_centre + np.bincount(key // stride, minlength=lengths.size)
         alive &= distinct >= need
     if drop_flat:
-        alive &= ~_flat_rings(vertices, offsets, alive & closed & (centre_count > 0))
+        suspect = alive & closed & (centre_count > 0)
+        alive &= ~_flat_rings(vertices, offsets, suspect, on_centre)
     return ring, duplicate, alive, closed
 
 
-def _flat_rings(vertices, offsets, suspect) -> np.ndarray:
+def _flat_rings(vertices, offsets, suspect, on_centre) -> np.ndarray:
     """Which of the `suspect` rings have zero area (a mask over all rings).
 
-    Only rings with a vertex on a pixel centre can: a ring's piece of a cell
-    (the inside corners and the crossings of the cell's sides) has a
-    positive area unless a crossing lies on a corner, and a ring bounds the
-    pieces beside it.  Such rings (a strip of pixels one wide between
+    Only rings with a vertex on a pixel centre (`on_centre`) can: a ring's
+    piece of a cell (the inside corners and the crossings of the cell's
+    sides) has a positive area unless a crossing lies on a corner, and a
+    ring bounds the pieces beside it.  In a ring of zero area, moreover, a
+    vertex off the centres (strictly inside its grid edge) is the tip of a
+    degenerate piece: the vertices before and after it are both at the
+    centre of its inside pixel.  So a ring with an off-centre vertex whose
+    neighbours differ has an area; a few vertices of each ring are looked
+    at for one, and only the rings left (a strip of pixels one wide between
     missing pixels, or of pixels exactly at iso) are measured exactly
-    (:func:`~marching_squares._rings.zero_area_rings`), the duplicates
-    included: they add nothing to an area.
+    (:func:`~marching_squares._rings.zero_area_rings`), duplicates included:
+    they add nothing to an area.
     """
     flat = np.zeros(suspect.size, dtype=bool)
     rings = np.flatnonzero(suspect)
+    if rings.size == 0:
+        return flat
+    starts, stops = offsets[rings], offsets[rings + 1]
+    lengths = stops - starts
+    rings = rings[~_turns_off_centre(vertices, starts, lengths, on_centre, _LOOK_AT)]
     if rings.size:
         starts, stops = offsets[rings], offsets[rings + 1]
         lengths = stops - starts
@@ -183,6 +194,21 @@ def _flat_rings(vertices, offsets, suspect) -> np.ndarray:
         local_offsets = np.concatenate([[0], np.cumsum(lengths)])
         flat[rings] = zero_area_rings(vertices[picked], local_offsets)
     return flat
+
+
+#: Vertices of each ring :func:`_flat_rings` looks at before measuring it.
+_LOOK_AT = 8
+
+
+def _turns_off_centre(vertices, starts, lengths, on_centre, count) -> np.ndarray:
+    """Whether one of the first `count` vertices of each ring is off the pixel
+    centres with different vertices before and after it (see :func:`_flat_rings`)."""
+    local = np.arange(count)
+    at = starts[:, None] + local % np.maximum(lengths, 1)[:, None]
+    before = starts[:, None] + (local - 1) % np.maximum(lengths, 1)[:, None]
+    after = starts[:, None] + (local + 1) % np.maximum(lengths, 1)[:, None]
+    differ = np.any(vertices[before] != vertices[after], axis=2)
+    return np.any(~on_centre[at] & differ & (lengths[:, None] >= 3), axis=1)
 
 
 def _before_trailing_run(dropped, last):
