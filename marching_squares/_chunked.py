@@ -42,7 +42,6 @@ from typing import NamedTuple
 import numpy as np
 
 from ._kernel import _edge_codes
-from ._kernel.blocks import blocks
 from ._kernel.border import split_at_border
 from ._kernel.cells import PackedCases, crossed_cases, crossed_cells, padded_inside, saddle_joins
 from ._kernel.cleanup import centre_positions, clean_rings, compact, kept_positions
@@ -50,14 +49,7 @@ from ._kernel.edge_codes import EDGE_TABLES
 from ._kernel.gluing import glue_cycles, ring_seeds
 from ._kernel.linking import link_edges
 from ._kernel.pixels import VertexPixels
-from ._kernel.vertices import (
-    _CENTRE_TOLERANCE,
-    QUIET,
-    edge_fraction,
-    edge_pixels,
-    near_pixel_centre,
-    vertex_tables,
-)
+from ._kernel.vertices import edge_pixels, place_vertices_in_frame, vertex_tables
 from ._optional import import_optional
 from ._validation import as_image
 from .contours import Contours
@@ -417,7 +409,7 @@ def _ranges(starts, lengths) -> np.ndarray:
 
 
 def _place_vertices(code, order, flat_values, invalid, iso, interpolate, tile):
-    """The kernel's vertex placement (:func:`._kernel.vertices.place_vertices`)
+    """The kernel's vertex placement (:func:`._kernel.vertices.place_vertices_in_frame`)
     in the image's global frame, plus which padding vertices lie on an
     internal side of the tile.
 
@@ -425,42 +417,23 @@ def _place_vertices(code, order, flat_values, invalid, iso, interpolate, tile):
     operations of the in-memory call, so the same bits.  The centre
     tolerance is the whole image's, as there.
     """
-    height, width = tile.height, tile.width
-    n_vertices = order.size
-    vertices = np.empty((n_vertices, 2))
-    near_centre = np.empty(n_vertices, dtype=bool)
-    on_padding = np.empty(n_vertices, dtype=bool)
-    internal = np.zeros(n_vertices, dtype=bool)
-    tables = vertex_tables(width)
-    tolerance = _CENTRE_TOLERANCE * (max(tile.image_width, tile.image_height) + 1)
-    top, bottom, left, right = tile.true_sides
-    with np.errstate(**QUIET):  # type: ignore[arg-type]
-        for block in blocks(n_vertices):
-            edges = order[block].astype(np.intp)
-            padding = on_padding[block]
-            flat_out, flat_in, row, col, entry = edge_pixels(
-                code.take(edges), tables, width, height, padding
-            )
-            value_in = flat_values.take(flat_in).astype(np.float64, copy=False)
-            value_out = flat_values.take(flat_out).astype(np.float64, copy=False)
-            if padding.any():
-                value_out[padding] = np.nan
-                internal[block] = padding & (
-                    ((row < 0) & (not top))
-                    | ((row >= height) & (not bottom))
-                    | ((col < 0) & (not left))
-                    | ((col >= width) & (not right))
-                )
-            if invalid is not None:
-                value_out[invalid.reshape(-1)[flat_out]] = np.nan
-            t = edge_fraction(value_out, value_in, iso, interpolate)
-            x, y = vertices[block, 0], vertices[block, 1]
-            np.multiply(t, tables["in_dcol"].take(entry), out=x)
-            x += col + tile.col0
-            np.multiply(t, tables["in_drow"].take(entry), out=y)
-            y += row + tile.row0
-            near_pixel_centre(t, tolerance, out=near_centre[block])
-    return vertices, near_centre, on_padding, internal
+    placed = place_vertices_in_frame(
+        code,
+        order,
+        flat_values,
+        invalid,
+        iso,
+        interpolate,
+        tile.width,
+        tile.height,
+        origin=(tile.row0, tile.col0),
+        image_shape=(tile.image_height, tile.image_width),
+        cut_sides=tuple(not side for side in tile.true_sides),
+    )
+    internal = placed.on_cut
+    if internal is None:  # no side of the tile is cut
+        internal = np.zeros(order.size, dtype=bool)
+    return placed.vertices, placed.near_centre, placed.on_padding, internal
 
 
 def _cleaned(vertices, offsets, closed, centre_at, centre_pixels, tile):
