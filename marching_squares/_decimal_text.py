@@ -194,26 +194,29 @@ def number_width(values, precision=None) -> tuple:
     """The decimal parts of `values` and the width of their rows: ``(parts, width)``."""
     values = np.asarray(values, dtype=np.float64).reshape(-1)
     # Whole numbers (one coordinate of most marching squares vertices) are their own
-    # integer part, without decimals; only the others are taken apart.
+    # integer part, without decimals; only the others (`rest`) are taken apart.
     magnitude = np.abs(values)
     whole = (magnitude == np.floor(magnitude)) & (magnitude < _EXACT_INTEGERS)
     integer = np.where(whole, magnitude, 0.0).astype(np.uint64)
-    marked = np.zeros(values.size, dtype=np.uint64)
     fast = whole.copy()
     rest = np.flatnonzero(~whole)
+    marked = np.zeros(0, dtype=np.uint64)  # of the `rest` only
     most_decimals = 0
     if rest.size:
-        integer[rest], marked[rest], fast[rest], most_decimals = _integer_and_fraction(
+        integer[rest], marked, fast[rest], most_decimals = _integer_and_fraction(
             values[rest], precision
         )
     int_groups = -(-len(str(int(integer.max(initial=0)))) // 4)
     fraction_groups = -(-(most_decimals + 1) // 4) if most_decimals else 0
     slow = np.flatnonzero(~fast)
-    # A sign column only where some number needs one.
+    # A sign column only where some number needs one (not for -0, nor -0.0001 at 3).
     negative = values < 0
-    sign = int(negative.any() and (negative & ((integer > 0) | (marked > 0))).any())
+    if negative.any():
+        negative &= integer > 0
+        negative[rest] |= (values[rest] < 0) & (marked > 0)
+    sign = int(negative.any())
     width = sign + 4 * (int_groups + fraction_groups) + (1 if slow.size else 0)
-    parts = (values, precision, integer, marked, slow, sign, int_groups, fraction_groups)
+    parts = (values, precision, integer, rest, marked, negative, slow, int_groups, fraction_groups)
     return parts, width
 
 
@@ -242,17 +245,18 @@ def write_numbers(out: np.ndarray, parts) -> tuple[np.ndarray, list[str]]:
     Returns the rows of the numbers outside the fast path and their texts: the rows
     hold a marker byte (``"\\x01"``) where :func:`splice_slow` puts the texts.
     """
-    values, precision, integer, marked, slow, sign, int_groups, fraction_groups = parts
+    values, precision, integer, rest, marked, negative, slow, int_groups, fraction_groups = parts
     n, groups = values.size, int_groups + fraction_groups
+    sign = int(negative.any())
     if sign:
-        negative = (values < 0) & ((integer > 0) | (marked > 0))
         out[:, 0] = np.where(negative, ord("-"), _NUL)
     # The digit groups of each number side by side, copied into `out` as one item a row.
     digits = np.empty((n, groups), dtype=np.uint32)
     _digit_groups(integer, int_groups, _UNITS, digits[:, :int_groups])
     if fraction_groups:
-        # A number without decimals (marked 0) gets NUL groups.
-        _digit_groups(marked, fraction_groups, _POINT, digits[:, int_groups:])
+        # Whole numbers get NUL groups; a marked 0 (no decimals) gives NUL groups too.
+        digits[:, int_groups:] = 0
+        digits[rest, int_groups:] = _digit_groups(marked, fraction_groups, _POINT)
     row_item = f"V{4 * groups}"
     out[:, sign : sign + 4 * groups].view(row_item)[:, 0] = digits.view(row_item)[:, 0]
     if not slow.size:

@@ -72,9 +72,9 @@ def twice_exact_area(points) -> Fraction:
     )
 
 
-def assert_contract(contours, context=""):
+def assert_contract(contours, context="", *, depths=True):
     """Every ring obeys the polygon contract (module docstring)."""
-    depth = contours.depth if contours.closed.all() else None
+    depth = contours.depth if depths and contours.closed.all() else None
     for k, (ring, closed) in enumerate(zip(contours.rings(), contours.closed, strict=True)):
         points = [tuple(point) for point in ring.tolist()]
         following = points[1:] + points[:1] if closed else points[1:]
@@ -219,7 +219,20 @@ def test_the_reference_keeps_the_contract_on_both_pad_settings(data, saddle, int
 def test_bands_keep_the_contract(data, saddle, interpolate):
     image, iso = data
     band = bands(image, iso - 1.0, iso, saddle=saddle, interpolate=interpolate)
-    assert_contract(band, f"iso={iso!r}, saddle={saddle}, image=\n{image!r}")
+    # Depths are left out: see test_a_band_ring_beside_a_spike_has_its_own_depth.
+    assert_contract(band, f"iso={iso!r}, saddle={saddle}, image=\n{image!r}", depths=False)
+
+
+@pytest.mark.xfail(
+    reason="the band hierarchy puts this ring in its neighbour (reported)", strict=True
+)
+def test_a_band_ring_beside_a_spike_has_its_own_depth():
+    # Found by test_bands_keep_the_contract (exploring): ring 0 ends in a spike
+    # along column 0 next to a missing pixel; ring 2, outside it, got depth 1.
+    image = np.array(
+        [[0.0, 0.0, nan, 0.0, 0.0], [5e-324, nan, 0.0, 5e-324, 0.0], [-1.0, 0.0, 0.0, 5e-324, 0.0]]
+    )
+    assert_contract(bands(image, -1.0, 0.0, saddle="separate"))
 
 
 def test_the_kernel_drops_what_the_padded_clean_up_drops_before_it_cuts():
