@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import json
 import re
 import shlex
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -109,7 +112,7 @@ def agrees(text: str, value: float) -> bool:
 
 def test_performance_table_is_the_committed_run():
     results = committed_results()
-    section = README[README.index("## Performance") : README.index("## Layout")]
+    section = README[README.index("## Performance") : README.index("### Memory at the extremes")]
     rows = [line.strip("|").split("|") for line in section.splitlines() if line.startswith("| ")]
     header = [cell.strip() for cell in rows[0]]
     assert len(rows) > 2
@@ -129,7 +132,7 @@ def test_performance_table_is_the_committed_run():
 
 def test_performance_prose_is_the_committed_run():
     results = committed_results()
-    section = README[README.index("## Performance") : README.index("## Layout")]
+    section = README[README.index("## Performance") : README.index("### Memory at the extremes")]
     largest = record(results, "noise", 4096, "ours-mean")
     blog = record(results, "noise", 256, "blog")
     ours_256 = record(results, "noise", 256, "ours-mean")
@@ -144,3 +147,19 @@ def test_performance_prose_is_the_committed_run():
         match = re.search(pattern, section)
         assert match, f"README's performance prose no longer says {pattern!r}: update this test"
         assert agrees(match.group(1), value), f"README: {match.group(0)!r}, the run: {value:.3g}"
+
+
+def test_memory_table_is_printed_from_the_committed_json():
+    section = README[README.index("### Memory at the extremes") : README.index("## Layout")]
+    (name,) = re.findall(r"\(benchmarks/results/(memory-[\w.-]+\.json)\)", section)
+    printed = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / "memory.py"), "--table"]
+        + [str(ROOT / "benchmarks" / "results" / name)],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.strip()
+    assert printed in section, "README's memory table is not the committed run's: paste --table"
+    results = json.loads((ROOT / "benchmarks" / "results" / name).read_text(encoding="utf-8"))
+    for step in ("contour", "hierarchy"):  # the bounds issue 15 states, in the committed run
+        assert results[step]["peak"] <= results[step]["bound"], (step, results[step])
