@@ -572,15 +572,18 @@ def _closed_positions(coords, offsets, closed=None):
 
     Returns the positions and their offsets (rings closed by default).
     """
+    offsets = np.asarray(offsets, dtype=np.int64)
     lengths = np.diff(offsets)
     closed = np.ones(lengths.size, dtype=bool) if closed is None else closed
     closed = closed & (lengths > 0)
-    new_lengths = lengths + closed
-    new_offsets = np.concatenate([[0], np.cumsum(new_lengths)]).astype(np.int64)
-    piece = ring_of_vertex(new_offsets)
-    local = np.arange(piece.size) - new_offsets[:-1][piece]
-    local[local == lengths[piece]] = 0
-    return _as_pairs(_as_complex(coords)[offsets[:-1][piece] + local]), new_offsets
+    # Each position moves down by the closing positions of the rings before it.
+    added = np.zeros(offsets.size, dtype=np.int64)
+    np.cumsum(closed, out=added[1:])
+    new_offsets = offsets + added
+    index = np.arange(int(new_offsets[-1]), dtype=np.int64)
+    index -= np.repeat(added[:-1], lengths + closed)
+    index[new_offsets[1:][closed] - 1] = offsets[:-1][closed]
+    return _as_pairs(_as_complex(coords)[index]), new_offsets
 
 
 class _GcPaused:
