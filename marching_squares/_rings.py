@@ -18,6 +18,7 @@ __all__ = [
     "ring_of_vertex",
     "signed_areas",
     "zero_area_rings",
+    "zero_areas_and_lattice_keys",
     "reversed_order",
     "lattice_keys",
     "at_inside_pixel",
@@ -159,16 +160,48 @@ def zero_area_rings(vertices, offsets) -> np.ndarray:
     >>> zero_area_rings(spike + square, [0, 4, 8, 8]).tolist()
     [True, False, True]
     """
+    return _zero_areas(*_as_rings(vertices, offsets), None)[0]
+
+
+def zero_areas_and_lattice_keys(vertices, offsets, width):
+    """:func:`zero_area_rings` and :func:`lattice_keys` of the same rings, in
+    one pass over the vertices (block by block, so each block's coordinates
+    are read from the cache the second time).
+
+    Returns
+    -------
+    zero : ndarray of bool, shape (R,)
+    indices, keys : ndarray of int64
+        As :func:`lattice_keys` gives them.
+
+    Examples
+    --------
+    >>> zero, indices, keys = zero_areas_and_lattice_keys(
+    ...     [[0.5, 0.0], [1.3, 0.0], [1.0, 1.0]], [0, 3], 2
+    ... )
+    >>> zero.tolist(), indices.tolist(), keys.tolist()
+    ([False], [0, 2], [1, 12])
+    """
+    return _zero_areas(*_as_rings(vertices, offsets), int(width))
+
+
+def _as_rings(vertices, offsets):
     vertices = np.asarray(vertices, dtype=np.float64).reshape(-1, 2)
-    offsets = np.asarray(offsets, dtype=np.int64)
+    return vertices, np.asarray(offsets, dtype=np.int64)
+
+
+def _zero_areas(vertices, offsets, width):
+    """Both functions above; the lattice keys are None when `width` is."""
+    terms, lattice = _edge_terms(vertices, width)
     zero = np.ones(offsets.size - 1, dtype=bool)
     nonempty = np.flatnonzero(offsets[1:] > offsets[:-1])
-    if nonempty.size == 0:
-        return zero
-    twice, bound = _trapezoid_sums(vertices, offsets[nonempty], offsets[nonempty + 1])
-    decided = np.abs(twice) > bound
-    zero[nonempty[decided]] = False
-    undecided = nonempty[~decided]
+    if nonempty.size:
+        twice, bound = _trapezoid_sums(vertices, terms, offsets[nonempty], offsets[nonempty + 1])
+        decided = np.abs(twice) > bound
+        zero[nonempty[decided]] = False
+        undecided = nonempty[~decided]
+    else:
+        undecided = nonempty
     if undecided.size:
         starts, stops = offsets[undecided], offsets[undecided + 1]
         lengths = stops - starts
@@ -176,10 +209,41 @@ def zero_area_rings(vertices, offsets) -> np.ndarray:
         picked += np.arange(picked.size)
         local_offsets = np.concatenate([[0], np.cumsum(lengths)])
         zero[undecided] = signed_areas(vertices[picked], local_offsets) == 0
-    return zero
+    if lattice is None:
+        return zero, None, None
+    doubled = 2.0 * vertices[lattice]
+    keys = doubled[:, 1].astype(np.int64) * (2 * width + 1) + doubled[:, 0].astype(np.int64)
+    return zero, lattice, keys
 
 
-def _trapezoid_sums(vertices, starts, stops):
+#: Vertices per block of :func:`_edge_terms` (as in ``_kernel.blocks``).
+_BLOCK = 1 << 15
+
+
+def _edge_terms(vertices, width):
+    """The trapezoid term ``(x_i + x_{i+1}) (y_{i+1} - y_i)`` of every vertex
+    and the next one along the flat array (the last entry is left for the
+    caller), and, if `width` is not None, the positions of the vertices on
+    the half-integer lattice; block by block."""
+    n = len(vertices)
+    terms = np.empty(n)
+    lattice = [np.zeros(0, dtype=np.int64)]
+    for lo in range(0, n, _BLOCK):
+        hi = min(lo + _BLOCK, n)
+        x, y = vertices[lo : hi + 1, 0], vertices[lo : hi + 1, 1]  # one vertex past the block
+        pairs = len(x) - 1
+        block_terms = terms[lo : lo + pairs]
+        np.add(x[:pairs], x[1:], out=block_terms)
+        block_terms *= y[1:] - y[:pairs]
+        if width is not None:
+            x2, y2 = 2.0 * x[: hi - lo], 2.0 * y[: hi - lo]
+            on_lattice = x2 == np.floor(x2)
+            on_lattice &= y2 == np.floor(y2)
+            lattice.append(np.flatnonzero(on_lattice) + lo)
+    return terms, None if width is None else np.concatenate(lattice)
+
+
+def _trapezoid_sums(vertices, terms, starts, stops):
     """Twice the signed area of the non-empty rings ``starts[k]:stops[k]``
     (which follow one another with nothing between them), and a bound on its
     rounding error.
@@ -187,13 +251,11 @@ def _trapezoid_sums(vertices, starts, stops):
     Each term ``(x_i + x_{i+1}) (y_{i+1} - y_i)`` is within three roundings
     of its exact value and the sum of n terms within n - 1 more (relative to
     the sum of their magnitudes), plus the absolute error of products that
-    underflow; the bound takes twice that.  The terms are computed along the
-    flat array, and only each ring's closing edge is corrected.
+    underflow; the bound takes twice that.  The `terms` are those of
+    :func:`_edge_terms` along the flat array; each ring's closing edge is
+    corrected here (in place).
     """
     x, y = vertices[:, 0], vertices[:, 1]
-    terms = np.empty(len(vertices))
-    np.add(x[:-1], x[1:], out=terms[:-1])
-    terms[:-1] *= y[1:] - y[:-1]
     last = stops - 1
     terms[last] = (x[last] + x[starts]) * (y[starts] - y[last])
     first, ring_terms = starts - starts[0], terms[starts[0] : stops[-1]]

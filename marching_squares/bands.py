@@ -63,13 +63,18 @@ from ._chunked import (
 )
 from ._coordinates import image_grid
 from ._kernel import contour_levels
-from ._kernel.blocks import blocks
 from ._kernel.cells import PackedCases
 from ._kernel.cleanup import _turns_back, remove_spikes, tidy_rings
 from ._kernel.gluing import glue_cycles
 from ._kernel.pixels import VertexPixels, centre_pixel_pairs
 from ._options import SaddleRule, as_option
-from ._rings import at_inside_pixel, ring_of_vertex, successors, zero_area_rings
+from ._rings import (
+    at_inside_pixel,
+    ring_of_vertex,
+    successors,
+    zero_area_rings,
+    zero_areas_and_lattice_keys,
+)
 from ._validation import as_flag, as_image, as_iso, threshold_scalar
 from .contours import Band
 from .reference.cells import cell_cases
@@ -207,7 +212,7 @@ class _Rings:
     Position p holds the vertex ``source[p]``, or ``source[index[p]]`` for
     the reversed rings; `offsets` are the ring boundaries.  `lattice` are
     the sorted positions of the vertices on the half-integer lattice
-    (:func:`_lattice`) and `lattice_key` their keys; `centre_at` and
+    (:func:`~marching_squares._rings.lattice_keys`) and `lattice_key` their keys; `centre_at` and
     `centre_pixels` the positions of the vertices on a pixel centre and
     their pixel pairs (all a band needs to rebuild ``vertex_pixels``);
     `zero_area` which rings have zero area (found once per level: a ring
@@ -235,8 +240,9 @@ class _Rings:
     @classmethod
     def of(cls, result, width) -> _Rings:
         """The rings of a kernel result (a :class:`~marching_squares.Contours`)."""
-        lattice, lattice_key = _lattice(result.vertices, width)
-        zero_area = zero_area_rings(result.vertices, result.offsets)
+        zero_area, lattice, lattice_key = zero_areas_and_lattice_keys(
+            result.vertices, result.offsets, width
+        )
         return cls(
             result.vertices,
             None,
@@ -311,25 +317,6 @@ def _reversal(offsets) -> np.ndarray:
     reverse = np.repeat(offsets[:-1] + offsets[1:] - 1, np.diff(offsets))
     reverse -= np.arange(reverse.size, dtype=np.int64)
     return reverse
-
-
-def _lattice(vertices, width) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`~marching_squares._rings.lattice_keys` of (N, 2) float64 `vertices`.
-
-    One coordinate at a time (faster than a test of whole rows) and in
-    blocks (:mod:`._kernel.blocks`), whose temporaries stay in the cache.
-    """
-    pieces = [np.zeros(0, dtype=np.int64)]
-    for block in blocks(len(vertices)):
-        doubled = 2.0 * vertices[block]
-        x2, y2 = doubled[:, 0], doubled[:, 1]
-        on_lattice = x2 == np.floor(x2)
-        on_lattice &= y2 == np.floor(y2)
-        pieces.append(np.flatnonzero(on_lattice) + block.start)
-    indices = np.concatenate(pieces)
-    x2 = 2.0 * vertices[:, 0].take(indices)
-    y2 = 2.0 * vertices[:, 1].take(indices)
-    return indices, y2.astype(np.int64) * (2 * int(width) + 1) + x2.astype(np.int64)
 
 
 class _AboveLevel:

@@ -10,10 +10,12 @@ from __future__ import annotations
 from fractions import Fraction
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from marching_squares._rings import signed_areas, zero_area_rings
+from marching_squares import _rings as ring_helpers
+from marching_squares._rings import lattice_keys, signed_areas, zero_area_rings
 
 
 def rational_area(ring):
@@ -130,3 +132,31 @@ def test_fuzz_signed_areas_of_rings_whose_products_underflow(steps, exponent):
     exact = float(rational_area(ring))
     assert sign(signed_areas(vertices, offsets)[0]) == sign(exact)
     assert zero_area_rings(vertices, offsets).tolist() == [exact == 0.0]
+
+
+@settings(max_examples=100, deadline=None, derandomize=True)
+@given(
+    st.lists(
+        st.one_of(
+            near_degenerate_rings(),
+            st.lists(
+                st.tuples(st.integers(0, 6), st.integers(0, 6)).map(lambda p: (p[0] / 2, p[1] / 2)),
+                min_size=1,
+                max_size=6,
+            ),
+        ),
+        min_size=1,
+        max_size=5,
+    ),
+    st.sampled_from([1, 2, 3, 1 << 15]),
+)
+def test_fuzz_zero_areas_and_lattice_keys_in_one_pass(rings, block):
+    # The same answers as the two separate functions, across block borders.
+    vertices, offsets = flat(rings)
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(ring_helpers, "_BLOCK", block)
+        zero, indices, keys = ring_helpers.zero_areas_and_lattice_keys(vertices, offsets, 8193)
+    assert zero.tolist() == zero_area_rings(vertices, offsets).tolist() == zero_by_oracle(rings)
+    want_indices, want_keys = lattice_keys(vertices, 8193)
+    assert indices.tolist() == want_indices.tolist()
+    assert keys.tolist() == want_keys.tolist()
