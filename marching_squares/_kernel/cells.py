@@ -21,7 +21,6 @@ __all__ = [
     "strided_cases",
     "cases_at",
     "crossed_cases",
-    "crossed_cells_and_cases",
     "saddle_joins",
     "PackedCases",
 ]
@@ -232,59 +231,6 @@ def crossed_cases(inside, cells) -> np.ndarray:
     if cells.size * 10 > inside.size:
         return strided_cases(inside).reshape(-1).take(cells)
     return cases_at(inside, cells)
-
-
-def crossed_cells_and_cases(inside) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`crossed_cells` and their :func:`crossed_cases` in one pass.
-
-    Band by band of rows, the case numbers of every cell are weighed into
-    a small scratch buffer (kept in the CPU cache, as in
-    :func:`crossed_cells`), the crossed ones (cases 1 to 14) found in it,
-    and their cases taken from it: one pass of additions instead of a
-    count and then a gather of the four corners of each crossed cell.
-
-    Parameters
-    ----------
-    inside : ndarray of uint8 or bool, shape (H, W)
-        1 where a pixel is inside (a padded mask in the kernel).
-
-    Returns
-    -------
-    cells : ndarray of int64
-        As :func:`crossed_cells`.
-    cases : ndarray of uint8
-        As ``crossed_cases(inside, cells)``.
-
-    Examples
-    --------
-    >>> crossed_cells_and_cases(np.array([[1, 0, 0], [0, 0, 0]], dtype=np.uint8))
-    (array([0]), array([7], dtype=uint8))
-    """
-    inside = np.ascontiguousarray(inside)
-    inside = inside.view(np.uint8) if inside.dtype == bool else inside
-    height, width = inside.shape
-    pixels = inside.reshape(-1)
-    band_rows = max(1, min(_BAND_PIXELS // width, height - 1))
-    weights = np.empty(band_rows * width, dtype=np.uint8)
-    crossed = np.empty(band_rows * width, dtype=bool)
-    cells, cases = [np.zeros(0, dtype=np.intp)], [np.zeros(0, dtype=np.uint8)]
-    for top in range(0, height - 1, band_rows):
-        start = top * width
-        # Cells of this band, the last one without a corner B in the mask.
-        n = min(band_rows, height - 1 - top) * width - 1
-        d, c = pixels[start : start + n], pixels[start + 1 : start + 1 + n]
-        a, b = pixels[start + width : start + width + n], pixels[start + width + 1 :][:n]
-        inside_weights = _weigh_corners(d, c, b, a, out=weights[:n])
-        np.subtract(inside_weights, np.uint8(1), out=crossed[:n].view(np.uint8))
-        np.less(crossed[:n].view(np.uint8), np.uint8(14), out=crossed[:n])
-        crossed[width - 1 : n : width] = False  # no cell starts in the last column
-        at = np.flatnonzero(crossed[:n])
-        cases.append(np.subtract(np.uint8(15), inside_weights.take(at)))
-        at += start
-        cells.append(at)
-    if len(cells) == 2:
-        return cells[1], cases[1]
-    return np.concatenate(cells), np.concatenate(cases)
 
 
 def saddle_joins(cases, cells, flat_values, invalid, iso, rule, padded_width):
