@@ -11,15 +11,17 @@ is contoured as its own dask task by the kernel's steps
   point operations the in-memory call performs, so they come out bitwise
   equal (shifting chunk-local coordinates afterwards would round twice);
 * the kernel pads every tile with outside pixels; vertices on that padding
-  are kept only where the tile side is the true image border (and only for
-  ``pad=True``), and the rings are cut open at the other sides.
+  are kept only where the tile side is the true image border, and the
+  rings are cut open at the other sides.  So every stitched ring is a ring
+  of the padded in-memory call, and ``pad=False`` cuts it open at the true
+  border afterwards, as the kernel does (:func:`_cut_open`).
 
 Rings that close inside a tile are final and cleaned up there.  The open
 *fragments* end on a grid edge shared with a neighbouring tile, which names
 it by the same key: the edge's lower pixel and direction in the padded
 global grid (:func:`_edge_keys`).  One search pairs every fragment end with
 the fragment that starts on the same key, one traversal orders them into
-rings and chains, and the kernel's clean-up then runs on the stitched rings
+rings, and the kernel's clean-up then runs on the stitched rings
 (:func:`_stitch`).  No task ever holds more than one tile of the image;
 what is gathered is the output and the fragments, never the image.
 
@@ -44,7 +46,13 @@ import numpy as np
 from ._kernel import _edge_codes
 from ._kernel.border import split_at_border
 from ._kernel.cells import PackedCases, crossed_cases, crossed_cells, padded_inside, saddle_joins
-from ._kernel.cleanup import centre_positions, clean_rings, compact, kept_positions
+from ._kernel.cleanup import (
+    centre_positions,
+    clean_rings,
+    collapsed_rings,
+    compact,
+    kept_positions,
+)
 from ._kernel.edge_codes import EDGE_TABLES
 from ._kernel.gluing import glue_cycles, ring_seeds
 from ._kernel.linking import link_edges
@@ -63,9 +71,6 @@ __all__ = [
     "PixelReader",
     "chunked_pixels",
 ]
-
-#: No key: a fragment end on the true image border (``pad=False``).
-NO_KEY = -1
 
 
 def is_dask_array(obj) -> bool:
@@ -196,31 +201,39 @@ def _run_tile(pixels, function, origins, shape, arguments, block_info=None):
 class Pieces(NamedTuple):
     """What one tile gives at one level.
 
-    ``rings_*``: the rings closed inside the tile, cleaned up, in global
-    coordinates, with the positions and pixel pairs of their vertices on a
-    pixel centre.  ``fragment_*``: the open pieces, not cleaned up, with a
-    flag for each vertex on a pixel centre and the global pixel pairs of
-    those, and the keys of the grid edges each fragment starts and ends on
-    (:data:`NO_KEY` at the true border).
+    ``rings_*``: the rings that lie inside the tile, cleaned up (and, for
+    ``pad=False``, cut open at the true border), in global coordinates,
+    with the positions and pixel pairs of their vertices on a pixel centre,
+    and whether each is closed.  ``fragment_*``: the open pieces of the
+    rings that cross the tile's internal sides, not cleaned up, with a flag
+    for each vertex on a pixel centre and the global pixel pairs of those, a
+    flag for each vertex on the true border's padding, and the keys of the
+    grid edges each fragment starts and ends on.
     """
 
     rings_vertices: np.ndarray
     rings_offsets: np.ndarray
     rings_centre_at: np.ndarray
     rings_centre_pixels: np.ndarray
+    rings_closed: np.ndarray
     fragment_vertices: np.ndarray
     fragment_offsets: np.ndarray
     fragment_on_centre: np.ndarray
     fragment_centre_pixels: np.ndarray
+    fragment_on_padding: np.ndarray
     start_keys: np.ndarray
     end_keys: np.ndarray
 
 
+#: How many of the fields of :class:`Pieces` are the ``rings_*``.
+RING_FIELDS = 5
+
+
 def _no_pieces() -> Pieces:
     vertices, pairs, none = np.zeros((0, 2)), np.zeros((0, 2), np.int64), np.zeros(0, np.int64)
-    start = np.zeros(1, np.int64)
+    start, flags = np.zeros(1, np.int64), np.zeros(0, bool)
     return Pieces(
-        vertices, start, none, pairs, vertices, start, none.astype(bool), pairs, none, none
+        vertices, start, none, pairs, flags, vertices, start, flags, pairs, flags, none, none
     )
 
 
@@ -241,23 +254,24 @@ def _tile_pieces(values, invalid, tile, iso, rule, interpolate, pad) -> Pieces:
     )
     centre_at = centre_positions(vertices, near_centre)
     del near_centre
-    cut = internal if pad else on_padding
+    # The true border's padding vertices, where pad=False cuts the rings open
+    # once they are whole; the tile's internal sides are cut now.
+    border = None if pad else on_padding & ~internal
     lengths = np.diff(offsets)
     touched = np.zeros(lengths.size, dtype=bool)
-    touched[np.searchsorted(offsets, np.flatnonzero(cut), side="right") - 1] = True
+    touched[np.searchsorted(offsets, np.flatnonzero(internal), side="right") - 1] = True
     if not touched.any():
         pixels = _global_pixel_pairs(code.take(order[centre_at]), tile)
-        closed = np.ones(lengths.size, dtype=bool)
-        rings = _cleaned(vertices, offsets, closed, centre_at, pixels, tile)[:4]
-        return Pieces(*rings, *_no_pieces()[4:])  # type: ignore[call-arg]
+        rings = _finished(vertices, offsets, centre_at, pixels, border, tile)
+        return Pieces(*rings, *_no_pieces()[RING_FIELDS:])
     on_centre = np.zeros(len(vertices), dtype=bool)
     on_centre[centre_at] = True
     in_touched = np.repeat(touched, lengths)
-    closed_rings = _closed_rings(
-        vertices, lengths, touched, in_touched, on_centre, code, order, tile
+    inner_rings = _inner_rings(
+        vertices, lengths, touched, in_touched, on_centre, code, order, border, tile
     )
-    fragments = _fragments(vertices, in_touched, cut, on_centre, rings, internal, tile)
-    return Pieces(*closed_rings, *fragments)
+    fragments = _fragments(vertices, in_touched, on_centre, rings, internal, border, tile)
+    return Pieces(*inner_rings, *fragments)
 
 
 def _kernel_rings(values, invalid, iso, rule):
@@ -351,14 +365,15 @@ def _expanded_runs(heads, descending, sizes) -> np.ndarray:
     return np.cumsum(steps, out=steps)
 
 
-def _fragments(vertices, in_touched, cut, on_centre, rings, internal, tile):
-    """The open fragments of the rings a cut touches: the fragment fields of :class:`Pieces`."""
+def _fragments(vertices, in_touched, on_centre, rings, internal, border, tile):
+    """The open fragments of the rings cut at the tile's internal sides:
+    the fragment fields of :class:`Pieces`."""
     code, order, offsets = rings
     taken = np.flatnonzero(in_touched)  # the touched rings' vertices
     taken_lengths = np.diff(np.searchsorted(taken, offsets))
     taken_offsets = np.zeros(np.count_nonzero(taken_lengths) + 1, dtype=np.int64)
     np.cumsum(taken_lengths[taken_lengths > 0], out=taken_offsets[1:])
-    index, fragment_offsets, _ = split_at_border(taken_offsets, cut[taken])
+    index, fragment_offsets, _ = split_at_border(taken_offsets, internal[taken])
     original = taken[index]  # each fragment vertex's ring position
     fragment_on_centre = on_centre[original]
     centre_codes = code.take(order[original[fragment_on_centre]])
@@ -368,23 +383,54 @@ def _fragments(vertices, in_touched, cut, on_centre, rings, internal, tile):
         fragment_offsets,
         fragment_on_centre,
         _global_pixel_pairs(centre_codes, tile),
-        *_end_keys(starts, stops, offsets, code, order, internal, tile),
+        np.zeros(original.size, dtype=bool) if border is None else border[original],
+        _edge_keys(code.take(order[starts]), tile),
+        _edge_keys(code.take(order[stops]), tile),
     )
 
 
-def _closed_rings(vertices, lengths, touched, in_touched, on_centre, code, order, tile):
-    """The rings that no cut touches, cleaned up: vertices, offsets, centre
-    positions and their pixel pairs."""
+def _inner_rings(vertices, lengths, touched, in_touched, on_centre, code, order, border, tile):
+    """The rings that no internal side cuts, finished (:func:`_finished`)."""
     kept = ~in_touched
     offsets = np.zeros((~touched).sum() + 1, dtype=np.int64)
     np.cumsum(lengths[~touched], out=offsets[1:])
     kept_on_centre = on_centre[kept]
     original = np.flatnonzero(on_centre & kept)
     pixels = _global_pixel_pairs(code.take(order[original]), tile)
-    closed = np.ones(offsets.size - 1, dtype=bool)
     centre_at = np.flatnonzero(kept_on_centre)
     kept_vertices = _as_items(vertices)[kept].view(np.float64).reshape(-1, 2)
-    return _cleaned(kept_vertices, offsets, closed, centre_at, pixels, tile)[:4]
+    kept_border = None if border is None else border[kept]
+    return _finished(kept_vertices, offsets, centre_at, pixels, kept_border, tile)
+
+
+def _finished(vertices, offsets, centre_at, centre_pixels, border, tile):
+    """Whole rings of the padded grid, cut open at the true `border` when
+    given (``pad=False``), then cleaned up: the ``rings_*`` of :class:`Pieces`."""
+    closed = np.ones(offsets.size - 1, dtype=bool)
+    if border is not None:
+        vertices, offsets, centre_at, centre_pixels, closed = _cut_open(
+            vertices, offsets, centre_at, centre_pixels, border, tile
+        )
+    return _cleaned(vertices, offsets, closed, centre_at, centre_pixels, tile)
+
+
+def _cut_open(vertices, offsets, centre_at, centre_pixels, border, tile):
+    """``pad=False`` as the kernel does it: the padded rings cut open at the
+    `border` vertices, and a ring the padded result drops leaves no pieces
+    (:func:`._kernel.cleanup.collapsed_rings`).
+
+    Returns the vertices, offsets, centre positions and pixel pairs of the
+    pieces, and whether each is closed.
+    """
+    width, height = tile.image_width, tile.image_height
+    dropped = collapsed_rings(vertices, centre_at, offsets, width, height)
+    index, offsets, closed = split_at_border(offsets, border, dropped)
+    on_centre = np.zeros(len(vertices), dtype=bool)
+    on_centre[centre_at] = True
+    kept_centre_at = np.flatnonzero(on_centre[index])
+    centre_pixels = centre_pixels[np.searchsorted(centre_at, index[kept_centre_at])]
+    pieces = _as_items(vertices).take(index).view(np.float64).reshape(-1, 2)
+    return pieces, offsets, kept_centre_at, centre_pixels, closed
 
 
 def _ranges(starts, lengths) -> np.ndarray:
@@ -440,7 +486,9 @@ def _cleaned(vertices, offsets, closed, centre_at, centre_pixels, tile):
     """:func:`._kernel.cleanup.clean_rings`, applied: (vertices, offsets,
     centre_at, centre_pixels, closed)."""
     width, height = tile.image_width, tile.image_height
-    kept, offsets, closed = clean_rings(vertices, centre_at, offsets, closed, width, height)
+    kept, offsets, closed = clean_rings(
+        vertices, centre_at, offsets, closed, width, height, drop_flat=True
+    )
     if kept is not None:
         vertices = compact(vertices, kept)
         survives, centre_at = kept_positions(centre_at, kept)
@@ -488,25 +536,6 @@ def _edge_keys(code, tile) -> np.ndarray:
     return 2 * np.minimum(outer, inner) + (np.abs(outer - inner) == 1)
 
 
-def _end_keys(starts, stops, offsets, code, order, internal, tile):
-    """The keys the fragments from ring positions `starts` to `stops` start and end on.
-
-    The ring position before a fragment's first vertex, and the one after
-    its last, hold a cut vertex: on an internal side the fragment continues
-    in the neighbouring tile, across the grid edge of its end vertex; on the
-    true border it ends there (:data:`NO_KEY`).
-    """
-    ring = np.searchsorted(offsets, starts, side="right") - 1
-    first, last = offsets[ring], offsets[ring + 1] - 1
-    before = np.where(starts == first, last, starts - 1)
-    after = np.where(stops == last, first, stops + 1)
-    start_keys = _edge_keys(code.take(order[starts]), tile)
-    end_keys = _edge_keys(code.take(order[stops]), tile)
-    return np.where(internal[before], start_keys, NO_KEY), np.where(
-        internal[after], end_keys, NO_KEY
-    )
-
-
 # -- stitching ---------------------------------------------------------------
 
 
@@ -526,89 +555,73 @@ def _joined_rings(vertex_arrays, offset_arrays, position_arrays):
 
 def _joined_fragments(pieces: list[Pieces]) -> Pieces:
     """The fragments of all tiles as one :class:`Pieces` (with no rings)."""
-    field = {name: [getattr(p, name) for p in pieces] for name in Pieces._fields[4:]}
+    field = {name: [getattr(p, name) for p in pieces] for name in Pieces._fields[RING_FIELDS:]}
     vertices, offsets, _ = _joined_rings(
         field["fragment_vertices"], field["fragment_offsets"], [np.zeros(0, np.int64)] * len(pieces)
     )
     return Pieces(
-        *_no_pieces()[:4],
+        *_no_pieces()[:RING_FIELDS],
         vertices,
         offsets,
         np.concatenate(field["fragment_on_centre"]),
         np.concatenate(field["fragment_centre_pixels"]),
+        np.concatenate(field["fragment_on_padding"]),
         np.concatenate(field["start_keys"]),
         np.concatenate(field["end_keys"]),
     )
 
 
 def _fragment_successors(start_keys, end_keys) -> np.ndarray:
-    """The fragment that follows each fragment: the one starting on its end key.
-
-    Chains (ends on the true border) are closed into cycles by sending each
-    chain end to some chain start; :func:`_stitch` cuts them apart again.
-    """
+    """The fragment that follows each fragment: the one starting on its end key."""
     n = start_keys.size
     by_start = np.argsort(start_keys, kind="stable")
     sorted_starts = start_keys[by_start]
     at = np.minimum(np.searchsorted(sorted_starts, end_keys), max(n - 1, 0))
-    successor = by_start[at]
-    chain_starts, chain_ends = start_keys == NO_KEY, end_keys == NO_KEY
-    linked = ~chain_ends
-    if np.any(sorted_starts[at[linked]] != end_keys[linked]) or (
-        chain_starts.sum() != chain_ends.sum()
-    ):
+    if np.any(sorted_starts[at] != end_keys):
         raise RuntimeError("stitching failed: a fragment end has no fragment to continue it")
-    successor[chain_ends] = np.flatnonzero(chain_starts)
+    successor = by_start[at]
     if np.bincount(successor, minlength=n).max(initial=1) != 1:
         raise RuntimeError("stitching failed: two fragments continue into the same one")
     return successor
 
 
 def _fragment_order(pieces: Pieces):
-    """How the fragments of all tiles join into rings and chains.
+    """How the fragments of all tiles join into rings.
 
     Returns the positions of the fragment vertices in ring order (the
-    repeated vertex where two fragments meet taken once), the ring offsets
-    and whether each ring is closed.
+    repeated vertex where two fragments meet taken once) and the ring
+    offsets.
     """
     start_keys, end_keys = pieces.start_keys, pieces.end_keys
     if start_keys.size == 0:
-        return np.zeros(0, np.int64), np.zeros(1, np.int64), np.zeros(0, bool)
+        return np.zeros(0, np.int64), np.zeros(1, np.int64)
     successor = _fragment_successors(start_keys, end_keys)
-    chain_start = start_keys == NO_KEY
-    candidates = np.concatenate([np.flatnonzero(chain_start), np.arange(start_keys.size)])
-    order, cycle_offsets = glue_cycles(successor.astype(np.int32), candidates)
-    # Cut the cycles apart at every chain start (each cycle holding chains
-    # begins at one: chain starts come first among the candidates).
-    group_start = np.zeros(order.size + 1, dtype=bool)
-    group_start[cycle_offsets] = True
-    group_start[:-1] |= chain_start[order]
-    group_firsts = np.flatnonzero(group_start[:-1])
-    # Every fragment but a chain's first repeats its predecessor's last vertex.
+    order, cycle_offsets = glue_cycles(successor.astype(np.int32), np.arange(start_keys.size))
+    # Every fragment repeats its predecessor's last vertex: skip its first.
     offsets = pieces.fragment_offsets
-    skip = (~chain_start[order]).astype(np.int64)
-    lengths = np.diff(offsets)[order] - skip
-    positions = _ranges(offsets[:-1][order] + skip, lengths)
-    ring_offsets = np.zeros(group_firsts.size + 1, dtype=np.int64)
-    np.cumsum(np.add.reduceat(lengths, group_firsts), out=ring_offsets[1:])
-    return positions, ring_offsets, ~chain_start[order[group_firsts]]
+    lengths = np.diff(offsets)[order] - 1
+    positions = _ranges(offsets[:-1][order] + 1, lengths)
+    ring_offsets = np.zeros(cycle_offsets.size, dtype=np.int64)
+    np.cumsum(np.add.reduceat(lengths, cycle_offsets[:-1]), out=ring_offsets[1:])
+    return positions, ring_offsets
 
 
-def _stitch(pieces: list[Pieces], iso, shape, rule, cases) -> Contours:
+def _stitch(pieces: list[Pieces], iso, shape, rule, cases, pad) -> Contours:
     """The result of one level from all tiles' pieces.
 
-    The vertices are written once into the result's array: the closed rings
-    of every tile, then the stitched fragments, cleaned up in place.
+    The vertices are written once into the result's array: the rings of
+    every tile, then the stitched fragments, cut open at the true border
+    (``pad=False``) and cleaned up in place.
     """
     whole = Tile(0, 0, shape[0], shape[1], shape[0], shape[1])
     pieces = pieces or [_no_pieces()]
     fragments = _joined_fragments(pieces)
-    positions, stitched_offsets, stitched_closed = _fragment_order(fragments)
+    positions, stitched_offsets = _fragment_order(fragments)
     counts = [len(piece.rings_vertices) for piece in pieces]
-    n_closed = sum(counts)
-    buffer = np.empty((n_closed + positions.size, 2))
-    np.concatenate([piece.rings_vertices for piece in pieces], out=buffer[:n_closed])
-    stitched = buffer[n_closed:]
+    n_inner = sum(counts)
+    buffer = np.empty((n_inner + positions.size, 2))
+    np.concatenate([piece.rings_vertices for piece in pieces], out=buffer[:n_inner])
+    stitched = buffer[n_inner:]
     # Gathered as 16-byte items (one complex per vertex): a faster take.
     np.take(_as_items(fragments.fragment_vertices), positions, out=_as_items(stitched))
     on_centre = fragments.fragment_on_centre
@@ -616,12 +629,13 @@ def _stitch(pieces: list[Pieces], iso, shape, rule, cases) -> Contours:
     centre_pixels = fragments.fragment_centre_pixels[
         np.searchsorted(np.flatnonzero(on_centre), positions[centre_at])
     ]
-    kept, stitched_offsets, centre_at, centre_pixels, stitched_closed = _cleaned(
-        stitched, stitched_offsets, stitched_closed, centre_at, centre_pixels, whole
+    border = None if pad else fragments.fragment_on_padding[positions]
+    kept, stitched_offsets, centre_at, centre_pixels, stitched_closed = _finished(
+        stitched, stitched_offsets, centre_at, centre_pixels, border, whole
     )
-    if not np.shares_memory(kept, buffer):  # the clean-up gathered a new array
-        buffer[n_closed : n_closed + len(kept)] = kept
-    vertices = buffer[: n_closed + len(kept)]
+    if not np.shares_memory(kept, buffer):  # the cut or the clean-up gathered a new array
+        buffer[n_inner : n_inner + len(kept)] = kept
+    vertices = buffer[: n_inner + len(kept)]
     bases = np.cumsum([0, *counts]).tolist()
     ring_ends = [piece.rings_offsets[1:] for piece in pieces] + [stitched_offsets[1:]]
     offsets = np.concatenate([np.zeros(1, np.int64), _shifted(ring_ends, bases)])
@@ -631,9 +645,7 @@ def _stitch(pieces: list[Pieces], iso, shape, rule, cases) -> Contours:
     centre_pixels = np.concatenate(
         [piece.rings_centre_pixels for piece in pieces] + [centre_pixels]
     )
-    closed = np.concatenate(
-        [np.ones(offsets.size - 1 - stitched_closed.size, dtype=bool), stitched_closed]
-    )
+    closed = np.concatenate([piece.rings_closed for piece in pieces] + [stitched_closed])
     pixels = VertexPixels(vertices, centre_positions_all, centre_pixels, shape[1])
     return Contours._from_kernel(vertices, offsets, closed, pixels, cases, iso, shape, rule.value)
 
@@ -837,7 +849,7 @@ def contour_chunked_levels(array, levels, *, interpolate, pad, saddle) -> list[C
         ]
     per_tile = _map_tiles(array, _tile_levels, list(levels), saddle, interpolate, pad)
     return [
-        _stitch([tile[k] for tile in per_tile], iso, shape, saddle, ChunkedCases(array, iso))
+        _stitch([tile[k] for tile in per_tile], iso, shape, saddle, ChunkedCases(array, iso), pad)
         for k, iso in enumerate(levels)
     ]
 

@@ -56,7 +56,7 @@ def test_pieces_stitch_to_the_in_memory_rings(seed, saddle, pad):
 def test_fragment_ends_are_twice_the_border_crossings(seed, pad):
     image, chunking = _random_case(seed)
     pieces = chunks.chunk_pieces(image, 0.5, chunking, pad=pad)
-    assert pieces.fragment_end_count == 2 * chunks.border_crossings(image, 0.5, chunking, pad=pad)
+    assert pieces.fragment_end_count == 2 * chunks.border_crossings(image, 0.5, chunking)
 
 
 def test_one_tile_has_no_fragments():
@@ -83,8 +83,8 @@ def test_fragment_ends_meet_starts_on_shared_borders_with_notebook_04_ids():
             assert edge_id == -1
 
 
-def test_fragment_end_edges_refuse_no_key():
-    with pytest.raises(ValueError, match="NO_KEY"):
+def test_fragment_end_edges_refuse_a_negative_key():
+    with pytest.raises(ValueError, match="negative key"):
         chunks.fragment_end_edges([-1], (3, 3))
 
 

@@ -257,20 +257,13 @@ def test_unpadded_result_is_the_padded_one_cut_at_the_border(data, saddle, inter
             edges.extend(pairs)
         return edges
 
-    def on_one_border_line(a, b):
-        return any(
-            a[axis] == b[axis] == limit
-            for axis, limits in ((0, (0, width - 1)), (1, (0, height - 1)))
-            for limit in limits
-        )
-
-    # Cutting at the border keeps edges, never makes new ones.  (Where a
-    # value at iso pinches a ring, the pieces may be closed differently, and
-    # a padded ring that collapsed to a segment along the border was dropped
-    # while its unpadded chain along that border line remains.)
+    # Cutting at the border keeps edges, never makes new ones; a ring the
+    # padded result drops (zero area, fewer than three vertices) leaves no
+    # pieces.  (Where a value at iso pinches a ring, the pieces may be
+    # closed differently.)
     padded_edges = set(directed_edges(padded))
     for a, b in directed_edges(unpadded):
-        assert (a, b) in padded_edges or on_one_border_line(a, b), (a, b)
+        assert (a, b) in padded_edges, (a, b)
     for ring, closed in zip(unpadded.rings(), unpadded.closed, strict=True):
         if not closed:
             # Open chains start and end on the image border.

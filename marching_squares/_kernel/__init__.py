@@ -26,7 +26,7 @@ from .._validation import geometry_frame
 from ..contours import Contours
 from .border import split_at_border
 from .cells import PackedCases, crossed_cases, crossed_cells, padded_inside, saddle_joins
-from .cleanup import centre_positions, clean_rings, compact, kept_positions
+from .cleanup import centre_positions, clean_rings, collapsed_rings, compact, kept_positions
 from .edge_codes import CASE_STRIDE, ENTRY_BITS, JOINED_STRIDE, SLOT_STRIDE, SplitCodes
 from .gluing import cycle_buffer, glue_linked, ring_seeds
 from .linking import link_edges
@@ -106,7 +106,11 @@ def contour(values, invalid, iso, rule, interpolate, pad, on_step) -> Contours:
     if pad:
         closed = np.ones(offsets.size - 1, dtype=bool)
     else:
-        index, offsets, closed = split_at_border(offsets, on_padding)
+        # The padded result cut at the border: a ring it drops leaves no pieces.
+        dropped = collapsed_rings(
+            vertices, centre_positions(vertices, near_centre), offsets, width, height
+        )
+        index, offsets, closed = split_at_border(offsets, on_padding, dropped)
         vertices, near_centre, order = (
             vertices.take(index, axis=0),
             near_centre[index],
@@ -119,7 +123,9 @@ def contour(values, invalid, iso, rule, interpolate, pad, on_step) -> Contours:
     del near_centre
     centre_pixels = pixel_pairs(code.take(order[centre_at]), width, height)
     del code, order  # the clean-up needs neither
-    kept, offsets, closed = clean_rings(vertices, centre_at, offsets, closed, width, height)
+    kept, offsets, closed = clean_rings(
+        vertices, centre_at, offsets, closed, width, height, drop_flat=True
+    )
     if kept is not None:
         vertices = compact(vertices, kept)
         survives, centre_at = kept_positions(centre_at, kept)

@@ -92,9 +92,14 @@ def marching_squares(image, iso, *, interpolate=True, pad=True, saddle="mean") -
         tails, padded_outside, padded_values[1:-1, 1:-1], frame_iso, interpolate
     )  # 5
     rings = _rings_from_edges(tails, heads)  # 6
-    if not pad:  # 7
-        rings = [chain for ring, _ in rings for chain in cut_at_border(ring, on_padding)]
     points = [tuple(xy) for xy in positions.tolist()]
+    if not pad:  # 7: the padded result cut open; a ring it drops leaves no pieces
+        rings = [
+            chain
+            for ring, _ in rings
+            if clean_ring(ring, True, points) is not None
+            for chain in cut_at_border(ring, on_padding)
+        ]
     cleaned = [clean_ring(ring, closed, points) for ring, closed in rings]  # 8
     cleaned = [ring for ring in cleaned if ring is not None]
     return _as_contours(cleaned, positions, pixels, cell_cases(inside), iso, values.shape, rule)

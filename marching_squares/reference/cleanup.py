@@ -8,7 +8,9 @@ closed ring, and rings too small to enclose anything are dropped.
 
 from __future__ import annotations
 
-__all__ = ["drop_repeated_vertices", "close_returning_chain", "clean_ring"]
+from fractions import Fraction
+
+__all__ = ["drop_repeated_vertices", "close_returning_chain", "clean_ring", "exact_area"]
 
 
 def drop_repeated_vertices(ring, closed, positions) -> list[int]:
@@ -45,19 +47,41 @@ def close_returning_chain(ring, closed, positions) -> tuple[list[int], bool]:
     return ring, closed
 
 
+def exact_area(ring, positions) -> Fraction:
+    """The signed area of a closed ring, in exact rational arithmetic.
+
+    Examples
+    --------
+    >>> exact_area([0, 1, 2], [(0, 0), (1, 0), (0, 1)])
+    Fraction(1, 2)
+    """
+    points = [(Fraction(x), Fraction(y)) for x, y in (positions[vertex] for vertex in ring)]
+    following = points[1:] + points[:1]
+    twice_area = Fraction(0)  # the shoelace sum, with no rounding at all
+    for (x0, y0), (x1, y1) in zip(points, following, strict=True):
+        twice_area += x0 * y1 - x1 * y0
+    return twice_area / 2
+
+
 def clean_ring(ring, closed, positions) -> tuple[list[int], bool] | None:
     """Both clean-ups in order; None if the ring collapses.
 
-    A closed ring needs three distinct positions, an open chain two.
+    A closed ring needs three distinct positions and a non-zero area (a ring
+    along a strip of pixels one wide between missing pixels runs there and
+    back: it encloses nothing); an open chain needs two distinct positions.
 
     Examples
     --------
     >>> clean_ring([0, 1, 2, 3], True, [(0, 0), (0, 0), (1, 0), (1, 0)]) is None
+    True
+    >>> clean_ring([0, 1, 2, 3], True, [(2, 0), (2, 1), (2, 2), (2, 1)]) is None
     True
     """
     ring = drop_repeated_vertices(ring, closed, positions)
     ring, closed = close_returning_chain(ring, closed, positions)
     distinct = {tuple(positions[vertex]) for vertex in ring}
     if len(distinct) < (3 if closed else 2):
+        return None
+    if closed and exact_area(ring, positions) == 0:
         return None
     return ring, closed

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._chunked import NO_KEY, Tile, _stitch, _tile_pieces, _tiles
+from .._chunked import Tile, _stitch, _tile_pieces, _tiles
 from .._options import SaddleRule, as_option
 from .._validation import as_image
 from ..contours import Contours
@@ -87,7 +87,7 @@ class ChunkPieces:
         Per tile, the open fragments, in order along the ring.
     start_keys, end_keys : list of ndarray of int64
         Per tile, the engine's key of the grid edge each fragment starts
-        and ends on (``NO_KEY`` where it ends on the true image border).
+        and ends on.
     result : Contours
         The engine's stitched result.
     tile_seconds, stitch_seconds : float
@@ -122,9 +122,8 @@ class ChunkPieces:
 
     @property
     def fragment_end_count(self) -> int:
-        """Fragment ends that continue in another tile (a key, not ``NO_KEY``)."""
-        keys = self.start_keys + self.end_keys
-        return int(sum(np.count_nonzero(k != NO_KEY) for k in keys))
+        """Fragment ends, starts and ends alike: each continues in another tile."""
+        return int(sum(k.size for k in self.start_keys + self.end_keys))
 
     def text(self) -> str:
         """One line: the counts."""
@@ -181,7 +180,7 @@ def chunk_pieces(image, iso, chunks, *, saddle="mean", interpolate=True, pad=Tru
         return marching_squares(image, iso, saddle=rule, interpolate=interpolate, pad=pad).cases
 
     stitch_start = time.perf_counter()
-    result = _stitch(pieces, float(iso), values.shape, rule, cases)
+    result = _stitch(pieces, float(iso), values.shape, rule, cases, pad)
     done = time.perf_counter()
     return ChunkPieces(
         values.shape,
@@ -220,7 +219,7 @@ def fragment_end_edges(keys, shape) -> tuple[np.ndarray, np.ndarray, np.ndarray]
     """
     keys = np.asarray(keys, dtype=np.int64).reshape(-1)
     if np.any(keys < 0):
-        raise ValueError("a key of NO_KEY names no grid edge (a chain end on the image border)")
+        raise ValueError("a key names a grid edge by a non-negative number; got a negative key")
     height, width = shape
     padded = keys // 2
     horizontal = (keys % 2).astype(bool)
@@ -240,17 +239,20 @@ def _crossed(a, b, iso) -> np.ndarray:
         return (a > iso) != (b > iso)
 
 
-def border_crossings(image, iso, chunks, *, pad=True) -> int:
+def border_crossings(image, iso, chunks) -> int:
     """Crossed grid edges on the borders that neighbouring tiles share.
 
     Counted from the pixels alone: a border is the first pixel row (or
     column) of a chunk other than the first, when a tile starts there; its
     grid edges along the row (or column) are crossed when exactly one of
-    their two pixels is inside.  With `pad` (the default, as the library's)
-    the image is first padded with one outside pixel all round (notebook
-    07), so a ring running along the image border crosses a tile border on
-    the edge out to the padding.  Each crossed edge carries one vertex
-    where a ring passes from one tile into the next.
+    their two pixels is inside.  The image is first padded with one outside
+    pixel all round (notebook 07), so a ring running along the image border
+    crosses a tile border on the edge out to the padding: the engine
+    contours the tiles of the padded grid whatever ``pad`` asks for, and
+    ``pad=False`` cuts the stitched rings open at the image border
+    afterwards, so that the unpadded result is exactly the padded one cut
+    there.  Each crossed edge carries one vertex where a ring passes from
+    one tile into the next.
 
     Examples
     --------
@@ -263,7 +265,7 @@ def border_crossings(image, iso, chunks, *, pad=True) -> int:
     height, width = values.shape
     starts_rows = np.cumsum(chunk_sizes(height, rows))[:-1]
     starts_cols = np.cumsum(chunk_sizes(width, cols))[:-1]
-    margin = 1 if pad else 0
+    margin = 1
     padded = np.pad(values, margin, constant_values=-np.inf)
     total = 0
     for row in starts_rows[starts_rows <= height - 2] + margin:
