@@ -123,7 +123,7 @@ def signed_areas(vertices, offsets) -> np.ndarray:
     bound = (lengths + 8) * _EPS * magnitude + (lengths + 1) * _UNDERFLOW
     undecided = np.flatnonzero(nonempty)[np.abs(2 * areas[nonempty]) <= bound]
     if undecided.size:
-        exact = _exactly_summed(local, offsets, undecided)
+        exact = _exactly_summed(vertices, offsets, undecided)
         for k in undecided[~exact]:
             areas[k] = _rational_area(vertices[offsets[k] : offsets[k + 1]])
     return areas
@@ -266,17 +266,20 @@ def _trapezoid_sums(vertices, terms, starts, stops):
     return twice, (lengths + 8) * _EPS * magnitude + (lengths + 1) * _UNDERFLOW
 
 
-def _exactly_summed(local, offsets, rings) -> np.ndarray:
-    """Which of `rings` had an exact shoelace sum above: every local
-    coordinate a multiple of 1/2 below 2**24 (pixel centres and grid-edge
-    midpoints), so every product and partial sum is a float without
-    rounding.  Only the vertices of `rings` are looked at."""
+def _exactly_summed(vertices, offsets, rings) -> np.ndarray:
+    """Which of `rings` had an exact shoelace sum above: every coordinate a
+    multiple of 1/2 below 2**23 (pixel centres and grid-edge midpoints), so
+    that the coordinates about the first vertex are multiples of 1/2 below
+    2**24 without rounding, and every product and partial sum is a float
+    without rounding.  (The coordinates about the first vertex alone would
+    not do: the subtraction can round a coordinate onto the lattice.)  Only
+    the vertices of `rings` are looked at."""
     starts, lengths = offsets[rings], offsets[rings + 1] - offsets[rings]
     owner = np.repeat(np.arange(rings.size), lengths)
     positions = np.arange(int(lengths.sum())) - np.repeat(np.cumsum(lengths) - lengths, lengths)
-    picked = local[np.repeat(starts, lengths) + positions]
+    picked = vertices[np.repeat(starts, lengths) + positions]
     doubled = 2.0 * picked
-    on_lattice = (doubled == np.floor(doubled)) & (np.abs(picked) < 2.0**24)
+    on_lattice = (doubled == np.floor(doubled)) & (np.abs(picked) < 2.0**23)
     on_lattice = on_lattice[:, 0] & on_lattice[:, 1]
     return np.bincount(owner[~on_lattice], minlength=rings.size) == 0
 
@@ -343,9 +346,11 @@ def lattice_keys(vertices, width) -> tuple[np.ndarray, np.ndarray]:
     ([0, 2], [11, 2])
     """
     doubled = 2.0 * np.asarray(vertices, dtype=np.float64).reshape(-1, 2)
-    on_lattice = np.all(doubled == np.floor(doubled), axis=1)
+    x2, y2 = doubled[:, 0], doubled[:, 1]
+    on_lattice = x2 == np.floor(x2)  # column by column: a reduction over axis 1 is slow
+    on_lattice &= y2 == np.floor(y2)
     indices = np.flatnonzero(on_lattice)
-    x2, y2 = doubled[indices, 0].astype(np.int64), doubled[indices, 1].astype(np.int64)
+    x2, y2 = x2[indices].astype(np.int64), y2[indices].astype(np.int64)
     return indices, y2 * (2 * int(width) + 1) + x2
 
 

@@ -64,7 +64,7 @@ from ._chunked import (
 from ._coordinates import image_grid
 from ._kernel import contour_levels
 from ._kernel.cells import PackedCases
-from ._kernel.cleanup import _turns_back, remove_spikes, tidy_rings
+from ._kernel.cleanup import remove_spikes, tidy_rings
 from ._kernel.gluing import glue_cycles
 from ._kernel.pixels import VertexPixels, centre_pixel_pairs
 from ._options import SaddleRule, as_option
@@ -72,7 +72,6 @@ from ._rings import (
     at_inside_pixel,
     ring_of_vertex,
     successors,
-    zero_area_rings,
     zero_areas_and_lattice_keys,
 )
 from ._validation import as_flag, as_image, as_iso, threshold_scalar
@@ -410,7 +409,7 @@ def _tidied(vertices, offsets, start, head_zero):
     head_keep = np.repeat(head_counts > 0, np.diff(head))
     tail_keep, tail_counts = None, np.diff(offsets[first:])
     if start < len(vertices):
-        tail_keep, tail_offsets = _tidy(vertices[start:], offsets[first:] - start)
+        tail_keep, tail_offsets = tidy_rings(vertices[start:], offsets[first:] - start)
         if tail_keep is not None:
             tail_counts = np.diff(tail_offsets)
     if tail_keep is None and head_keep.all():
@@ -421,49 +420,6 @@ def _tidied(vertices, offsets, start, head_zero):
     counts = counts[counts > 0]
     keep = np.concatenate([head_keep, tail_keep])
     return keep, np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
-
-
-def _tidy(vertices, offsets):
-    """:func:`~marching_squares._kernel.cleanup.tidy_rings`, with a fast path.
-
-    Usually no vertex of the re-linked rings repeats the next one or tips a
-    spike (the re-linking removed those it made): then the clean-up only
-    drops the rings with fewer than three vertices or zero area, which is
-    decided here with :func:`~marching_squares._rings.zero_area_rings`
-    instead of a full :func:`~marching_squares._rings.signed_areas`.  The
-    result is the one ``tidy_rings`` gives.
-    """
-    if _turning_back(vertices, offsets).size:
-        return tidy_rings(vertices, offsets)
-    lengths = np.diff(offsets)
-    dropped = (lengths < 3) | zero_area_rings(vertices, offsets)
-    if not dropped.any():
-        return None, offsets
-    keep = np.repeat(~dropped, lengths)
-    return keep, np.concatenate([[0], np.cumsum(lengths[~dropped])]).astype(np.int64)
-
-
-def _turning_back(vertices, offsets) -> np.ndarray:
-    """The positions of the vertices that repeat the next one or tip a spike.
-
-    What the clean-up's first pass finds (its test, ``_turns_back``, is
-    used as it is), with each vertex's edges found by slicing the flat
-    array and correcting each ring's ends rather than by gathering through
-    a successor array, and the test run only where the cross product of
-    the two edges is zero (a zero edge has one too).
-    """
-    starts, stops = offsets[:-1], offsets[1:]
-    nonempty = stops > starts
-    first, last = starts[nonempty], stops[nonempty] - 1
-    outgoing = np.empty_like(vertices)
-    np.subtract(vertices[1:], vertices[:-1], out=outgoing[:-1])
-    outgoing[last] = vertices[first] - vertices[last]
-    incoming = np.empty_like(outgoing)
-    incoming[1:] = outgoing[:-1]
-    incoming[first] = outgoing[last]
-    cross = incoming[:, 0] * outgoing[:, 1] - incoming[:, 1] * outgoing[:, 0]
-    collinear = np.flatnonzero(cross == 0)
-    return collinear[_turns_back(incoming[collinear], outgoing[collinear])]
 
 
 def _band(values, invalid, low, high, below, above) -> Band:

@@ -8,9 +8,11 @@ of :mod:`marching_squares.reference.cleanup`; a test holds the two equal.
 
 from __future__ import annotations
 
+from fractions import Fraction
+
 import numpy as np
 
-from .._rings import ring_of_vertex, signed_areas, successors, zero_area_rings
+from .._rings import ring_of_vertex, successors, zero_area_rings
 
 __all__ = [
     "centre_positions",
@@ -306,15 +308,19 @@ def remove_spikes(vertices, successor, candidates) -> np.ndarray:
         candidates, before, after = candidates[ok], before[ok], after[ok]
         incoming = vertices[candidates] - vertices[before]
         outgoing = vertices[after] - vertices[candidates]
-        remove = _turns_back(incoming, outgoing)
-        # Never remove two neighbours in the same pass.
+        remove = _turns_back(vertices, (before, candidates, after), incoming, outgoing)
+        # Never remove two neighbours in the same pass: of marked neighbours,
+        # the one at the lower position goes (so a ring whose vertices are
+        # all marked still loses some).
         victims = candidates[remove]
         if victims.size == 0:
             break
         marked = np.zeros(len(successor), dtype=bool)
         marked[victims] = True
         marked_only = victims
-        victims = victims[~marked[predecessor[victims]] | (predecessor[victims] == victims)]
+        before, after = predecessor[victims], successor[victims]
+        lowest = (~marked[before] | (before > victims)) & (~marked[after] | (after > victims))
+        victims = victims[lowest]
         victims = victims[successor[victims] != victims]
         if victims.size == 0:
             break
@@ -329,35 +335,86 @@ def remove_spikes(vertices, successor, candidates) -> np.ndarray:
     return successor
 
 
-def _turns_back(incoming, outgoing) -> np.ndarray:
-    """Whether a vertex with these arriving and leaving edges is a repeat or a spike tip.
+def _turns_back(vertices, triples, incoming, outgoing) -> np.ndarray:
+    """Whether a vertex is a repeat of a neighbour or the tip of a spike, exactly.
 
-    A repeat has a zero edge; a spike tip turns straight back (zero cross
-    product, negative dot product).  The sign of the dot product comes from
-    the signs of the components, which a product of two tiny differences
-    (1e-315 each) cannot underflow.
+    `triples` are the positions ``(before, at, after)`` of each vertex and
+    its neighbours, `incoming` and `outgoing` the two edges as floats.  A
+    repeat has a zero edge (a float difference is zero only for equal
+    coordinates); a spike tip has edges exactly on one line pointing
+    opposite ways.  The signs of the edge components are exact too, and for
+    edges on one line they give the sign of the dot product (which a product
+    of two tiny differences could underflow).  Whether the edges are on one
+    line is decided exactly: by the components that are zero, else by the
+    float cross product when its rounding error bound (the differences, the
+    products, the underflow) leaves no doubt, else in rational arithmetic
+    from the vertices (:func:`_exactly_on_a_line`).
     """
-    cross = incoming[:, 0] * outgoing[:, 1] - incoming[:, 1] * outgoing[:, 0]
-    dot = np.sign(incoming[:, 0]) * np.sign(outgoing[:, 0])
-    dot += np.sign(incoming[:, 1]) * np.sign(outgoing[:, 1])
-    zero_in = (incoming[:, 0] == 0) & (incoming[:, 1] == 0)
-    zero_out = (outgoing[:, 0] == 0) & (outgoing[:, 1] == 0)
-    return zero_in | zero_out | ((cross == 0) & (dot < 0))
+    ix, iy, ox, oy = incoming[:, 0], incoming[:, 1], outgoing[:, 0], outgoing[:, 1]
+    zero_in = (ix == 0) & (iy == 0)
+    zero_out = (ox == 0) & (oy == 0)
+    opposite = np.sign(ix) * np.sign(ox) + np.sign(iy) * np.sign(oy) < 0
+    some_zero = (ix == 0) | (iy == 0) | (ox == 0) | (oy == 0)
+    # With an edge component zero (and no zero edge), the cross product is one
+    # product of non-zero differences, or none.
+    axis_line = ((ix == 0) & (ox == 0)) | ((iy == 0) & (oy == 0))
+    result = zero_in | zero_out | (opposite & some_zero & axis_line)
+    forward, backward = ix * oy, iy * ox
+    bound = 8 * _EPS * (np.abs(forward) + np.abs(backward)) + _UNDERFLOW
+    doubt = np.flatnonzero(opposite & ~some_zero & ~(np.abs(forward - backward) > bound))
+    if doubt.size:
+        before, at, after = (np.asarray(position)[doubt] for position in triples)
+        result[doubt] = _exactly_on_a_line(vertices, before, at, after)
+    return result
 
 
-def _spike_candidates(vertices, offsets) -> np.ndarray:
-    """The vertices of flat rings that are repeats or spike tips as the rings stand.
+_EPS = float(np.finfo(np.float64).eps)
+#: Above the absolute error of two products that underflow, with room.
+_UNDERFLOW = 2.0**-1070
 
-    The one pass over every vertex that :func:`remove_spikes` would make
-    first, with each ring's neighbours found by position instead of by
-    gathering through a successor array; only these vertices (and then
-    their neighbours) can be removed.
+
+def _exactly_on_a_line(vertices, before, at, after) -> np.ndarray:
+    """Whether each three vertices lie exactly on one line (rational arithmetic)."""
+    on_line = np.zeros(before.size, dtype=bool)
+    for k, (a, b, c) in enumerate(zip(before.tolist(), at.tolist(), after.tolist(), strict=True)):
+        (ax, ay), (bx, by), (cx, cy) = (map(Fraction, vertices[p].tolist()) for p in (a, b, c))
+        on_line[k] = (bx - ax) * (cy - by) == (by - ay) * (cx - bx)
+    return on_line
+
+
+def _turning_back(vertices, offsets) -> np.ndarray:
+    """The positions of the vertices that repeat the next one or tip a spike.
+
+    The pass over every vertex that :func:`remove_spikes` would make first
+    (only these vertices, and then their neighbours, can be removed), with
+    each vertex's edges found by slicing the flat array and correcting each
+    ring's ends rather than by gathering through a successor array, and
+    :func:`_turns_back` run only where the float cross product of the two
+    edges is within its rounding error of zero (or not a number).
     """
-    following = successors(offsets)
-    outgoing = vertices[following] - vertices
-    preceding = np.empty_like(following)
-    preceding[following] = np.arange(len(following))
-    return np.flatnonzero(_turns_back(outgoing[preceding], outgoing))
+    starts, stops = offsets[:-1], offsets[1:]
+    nonempty = stops > starts
+    first, last = starts[nonempty], stops[nonempty] - 1
+    outgoing = np.empty_like(vertices)
+    np.subtract(vertices[1:], vertices[:-1], out=outgoing[:-1])
+    outgoing[last] = vertices[first] - vertices[last]
+    incoming = np.empty_like(outgoing)
+    incoming[1:] = outgoing[:-1]
+    incoming[first] = outgoing[last]
+    forward = incoming[:, 0] * outgoing[:, 1]
+    backward = incoming[:, 1] * outgoing[:, 0]
+    cross = np.abs(forward - backward)
+    np.abs(forward, out=forward)
+    forward += np.abs(backward, out=backward)
+    forward *= 8 * _EPS
+    forward += _UNDERFLOW
+    near = np.flatnonzero(~(cross > forward))  # within the bound, or NaN
+    ring = np.searchsorted(offsets, near, side="right") - 1
+    ring_start, ring_last = offsets[ring], offsets[ring + 1] - 1
+    before = np.where(near == ring_start, ring_last, near - 1)
+    after = np.where(near == ring_last, ring_start, near + 1)
+    remove = _turns_back(vertices, (before, near, after), incoming[near], outgoing[near])
+    return near[remove]
 
 
 def _distinct(indices, count) -> np.ndarray:
@@ -378,8 +435,12 @@ def tidy_rings(vertices, offsets):
     Rings made by combining rings (the two levels of a filled band) can,
     after rounding, repeat a vertex, turn straight back on themselves or
     collapse.  This removes every vertex equal to the next one or at the
-    tip of a spike (:func:`remove_spikes`, over all vertices), then drops
-    the rings left with fewer than three vertices or with zero area.  What
+    tip of a spike (:func:`remove_spikes`, from the vertices that
+    :func:`_turning_back` finds), then drops the rings left with fewer than
+    three vertices or with zero area
+    (:func:`~marching_squares._rings.zero_area_rings`: a float filter, and
+    exact arithmetic for the rings it cannot decide).  When nothing turns
+    back, only that last step is made.  What
     remains has at least three distinct vertices, no consecutive
     duplicates, its first vertex not repeated at the end, and a non-zero
     area; no area is lost, since every part removed has none.
@@ -404,17 +465,25 @@ def tidy_rings(vertices, offsets):
     ([False, False, False, False], [0])
     """
     offsets = np.asarray(offsets, dtype=np.int64)
-    n = len(vertices)
-    if n == 0:
+    if len(vertices) == 0:
         return None, offsets
-    linked = remove_spikes(vertices, successors(offsets), _spike_candidates(vertices, offsets))
+    candidates = _turning_back(vertices, offsets)
+    if candidates.size == 0:
+        # Usually nothing turns back (the bands' re-linking removed what it
+        # made): only rings too short or of zero area go.
+        lengths = np.diff(offsets)
+        dropped = (lengths < 3) | zero_area_rings(vertices, offsets)
+        if not dropped.any():
+            return None, offsets
+        return _without_rings(lengths, dropped)
+    linked = remove_spikes(vertices, successors(offsets), candidates)
     ring = ring_of_vertex(offsets)
     keep = linked >= 0
     counts = np.bincount(ring[keep], minlength=offsets.size - 1)
     keep &= (counts >= 3)[ring]
     counts = np.bincount(ring[keep], minlength=offsets.size - 1)
     tidy_offsets = np.concatenate([[0], np.cumsum(counts)])
-    flat = signed_areas(vertices[keep], tidy_offsets) == 0
+    flat = zero_area_rings(vertices[keep], tidy_offsets)
     if flat.any():
         keep &= ~(flat & (counts > 0))[ring]
         counts = np.bincount(ring[keep], minlength=offsets.size - 1)
@@ -422,3 +491,10 @@ def tidy_rings(vertices, offsets):
         return None, offsets
     counts = counts[counts > 0]
     return keep, np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
+
+
+def _without_rings(lengths, dropped):
+    """``(keep, offsets)`` of :func:`tidy_rings` when the `dropped` rings go
+    whole and nothing else is removed."""
+    keep = np.repeat(~dropped, lengths)
+    return keep, np.concatenate([[0], np.cumsum(lengths[~dropped])]).astype(np.int64)
