@@ -389,8 +389,8 @@ def _turning_back(vertices, offsets) -> np.ndarray:
     (only these vertices, and then their neighbours, can be removed), with
     each vertex's edges found by slicing the flat array and correcting each
     ring's ends rather than by gathering through a successor array, and
-    :func:`_turns_back` run only where the float cross product of the two
-    edges is within its rounding error of zero (or not a number).
+    :func:`_turns_back` run only where the float dot product of the two
+    edges is not positive (or not a number).
     """
     starts, stops = offsets[:-1], offsets[1:]
     nonempty = stops > starts
@@ -401,14 +401,12 @@ def _turning_back(vertices, offsets) -> np.ndarray:
     incoming = np.empty_like(outgoing)
     incoming[1:] = outgoing[:-1]
     incoming[first] = outgoing[last]
-    forward = incoming[:, 0] * outgoing[:, 1]
-    backward = incoming[:, 1] * outgoing[:, 0]
-    cross = np.abs(forward - backward)
-    np.abs(forward, out=forward)
-    forward += np.abs(backward, out=backward)
-    forward *= 8 * _EPS
-    forward += _UNDERFLOW
-    near = np.flatnonzero(~(cross > forward))  # within the bound, or NaN
+    # A repeat has a zero dot product, a spike tip a negative one: on one
+    # line, the edges' components have the signs of their exact values, so
+    # the two products are never of opposite signs (underflow gives 0).
+    dot = incoming[:, 0] * outgoing[:, 0]
+    dot += incoming[:, 1] * outgoing[:, 1]
+    near = np.flatnonzero(~(dot > 0))  # or NaN
     ring = np.searchsorted(offsets, near, side="right") - 1
     ring_start, ring_last = offsets[ring], offsets[ring + 1] - 1
     before = np.where(near == ring_start, ring_last, near - 1)
