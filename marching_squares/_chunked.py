@@ -486,9 +486,7 @@ def _cleaned(vertices, offsets, closed, centre_at, centre_pixels, tile):
     """:func:`._kernel.cleanup.clean_rings`, applied: (vertices, offsets,
     centre_at, centre_pixels, closed)."""
     width, height = tile.image_width, tile.image_height
-    kept, offsets, closed = clean_rings(
-        vertices, centre_at, offsets, closed, width, height, drop_flat=True
-    )
+    kept, offsets, closed = clean_rings(vertices, centre_at, offsets, closed, width, height)
     if kept is not None:
         vertices = compact(vertices, kept)
         survives, centre_at = kept_positions(centre_at, kept)

@@ -10,13 +10,8 @@ the padded result, and every padded edge away from the border is one of its
 edges; in particular a ring that the padded result drops (a strip one pixel
 wide between missing pixels has zero area) leaves no pieces.
 
-The kernel drops zero-area rings and their pieces once
-``marching_squares/_kernel/__init__.py`` passes the clean-up's
-``drop_flat=True`` and the border cut's ``dropped=`` (requested of its
-owner, with the same change to the reference); until then the tests of
-those two rules are expected to fail (:data:`KERNEL_PENDING`,
-:data:`REFERENCE_PENDING`), and they run as plain tests from the moment the
-change is made.
+The reference and the kernel drop zero-area rings, and the kernel cuts
+only the padded rings that survive (``dropped=`` of the border cut).
 """
 
 from __future__ import annotations
@@ -25,7 +20,7 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
-from hypothesis import Phase, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from marching_squares import bands, marching_squares
@@ -43,23 +38,7 @@ TWO_STRIPS = np.array(
 COLUMN = np.full((3, 5), nan)
 COLUMN[:, 2] = 0.0
 
-KERNEL_PENDING = len(marching_squares(COLUMN, -1.0)) != 0
-REFERENCE_PENDING = len(ref.marching_squares(COLUMN, -1.0)) != 0
-kernel_rule = pytest.mark.xfail(
-    KERNEL_PENDING,
-    reason="_kernel/__init__.py does not yet pass drop_flat=True and dropped= (requested)",
-    strict=True,
-)
-reference_rule = pytest.mark.xfail(
-    REFERENCE_PENDING,
-    reason="the reference's clean-up keeps zero-area rings and their pieces (change requested)",
-    strict=True,
-)
 CONTRACT = settings(max_examples=150, deadline=None)
-#: While a rule is pending its fuzz test is expected to fail: no time spent shrinking.
-UNSHRUNK = settings(CONTRACT, phases=[Phase.explicit, Phase.reuse, Phase.generate])
-KERNEL_FUZZ = UNSHRUNK if KERNEL_PENDING else CONTRACT
-REFERENCE_FUZZ = UNSHRUNK if REFERENCE_PENDING else CONTRACT
 
 
 def twice_exact_area(points) -> Fraction:
@@ -134,19 +113,17 @@ RULE = st.sampled_from(SADDLE_RULES)
 # -- regressions ----------------------------------------------------------------
 
 
-@kernel_rule
 @pytest.mark.parametrize("pad", [True, False])
 def test_a_one_pixel_column_between_missing_pixels_leaves_nothing(pad):
     assert len(marching_squares(COLUMN, -1.0, pad=pad)) == 0
 
 
-@pytest.mark.parametrize("pad", [True, pytest.param(False, marks=kernel_rule)])
+@pytest.mark.parametrize("pad", [True, False])
 def test_the_pieces_of_a_dropped_ring_are_dropped(pad):
     contours = marching_squares(TWO_STRIPS, -1.0, saddle="separate", interpolate=False, pad=pad)
     assert len(contours) == 0
 
 
-@reference_rule
 @pytest.mark.parametrize("pad", [True, False])
 def test_the_reference_drops_zero_area_rings_and_their_pieces(pad):
     for image, options in ((COLUMN, {}), (TWO_STRIPS, {"saddle": "separate"})):
@@ -171,7 +148,7 @@ def test_collapsed_rings_are_the_ones_the_clean_up_drops():
     candidates = np.flatnonzero(np.all(vertices == np.rint(vertices), axis=1))
     assert collapsed_rings(vertices, candidates, offsets, 5, 3).tolist() == [True, False, True]
     closed = np.ones(3, dtype=bool)
-    _, kept_offsets, _ = clean_rings(vertices, candidates, offsets, closed, 5, 3, drop_flat=True)
+    _, kept_offsets, _ = clean_rings(vertices, candidates, offsets, closed, 5, 3)
     assert kept_offsets.tolist() == [0, 4]
 
 
@@ -188,8 +165,7 @@ def test_a_dropped_ring_leaves_no_chain():
 # -- the contract, fuzzed -------------------------------------------------------
 
 
-@kernel_rule
-@KERNEL_FUZZ
+@CONTRACT
 @given(near_tie_images(), RULE, st.booleans())
 def test_the_kernel_keeps_the_contract_on_both_pad_settings(data, saddle, interpolate):
     image, iso = data
@@ -201,8 +177,7 @@ def test_the_kernel_keeps_the_contract_on_both_pad_settings(data, saddle, interp
     assert_cut_at_the_border(padded, unpadded, image.shape, context)
 
 
-@reference_rule
-@REFERENCE_FUZZ
+@CONTRACT
 @given(near_tie_images(), RULE, st.booleans())
 def test_the_reference_keeps_the_contract_on_both_pad_settings(data, saddle, interpolate):
     image, iso = data

@@ -66,8 +66,8 @@ def test_a_zero_area_shape_next_to_missing_pixels_is_left_out():
     image = np.array([[np.nan] * 3, [0.0, 2.0, 0.0]])
     result = marching_squares(image, 1.0)
     # A strip along the NaN row, of zero area: the clean-up drops it (the polygon
-    # contract) once the kernel passes drop_flat=True; the exports leave it out anyway.
-    assert result.signed_areas().tolist() in ([0.0], [])
+    # contract), and the exports would leave it out anyway.
+    assert len(result) == 0
     assert_exports_are_sound(result)
     assert result.to_geojson() == {"type": "MultiPolygon", "coordinates": []}
     assert result.to_shapely().is_empty

@@ -123,9 +123,7 @@ def contour(values, invalid, iso, rule, interpolate, pad, on_step) -> Contours:
     del near_centre
     centre_pixels = pixel_pairs(code.take(order[centre_at]), width, height)
     del code, order  # the clean-up needs neither
-    kept, offsets, closed = clean_rings(
-        vertices, centre_at, offsets, closed, width, height, drop_flat=True
-    )
+    kept, offsets, closed = clean_rings(vertices, centre_at, offsets, closed, width, height)
     if kept is not None:
         vertices = compact(vertices, kept)
         survives, centre_at = kept_positions(centre_at, kept)

@@ -37,7 +37,7 @@ def centre_positions(vertices, near_centre) -> np.ndarray:
     return near_index[np.all(near_xy == np.rint(near_xy), axis=1)]
 
 
-def clean_rings(vertices, candidates, offsets, closed, width, height, *, drop_flat=False):
+def clean_rings(vertices, candidates, offsets, closed, width, height):
     """Merge consecutive coincident vertices and drop collapsed rings.
 
     Parameters are the vertices ring after ring, (N, 2) as (x, y), the
@@ -50,23 +50,21 @@ def clean_rings(vertices, candidates, offsets, closed, width, height, *, drop_fl
     Two vertices can only coincide on a pixel centre (values equal to iso,
     border closure, missing pixels): distinct grid edges have disjoint
     interiors.  So only the `candidates` are examined, each identified by
-    its pixel.  Closed rings need three distinct vertices, open chains two;
-    with `drop_flat`, closed rings also need a non-zero area
-    (:func:`_flat_rings`), as the polygon contract says.  (The kernel passes
-    it once the reference's clean-up drops such rings too: the two must
-    agree, tests/test_kernel_matches_reference.py.)
+    its pixel.  Closed rings need three distinct vertices and a non-zero
+    area (:func:`_flat_rings`), as the polygon contract says; open chains
+    need two distinct vertices.
 
     Examples
     --------
     >>> strip = np.array([[2.0, 0.0], [2.0, 1.0], [2.0, 2.0], [2.0, 1.0]])
     >>> args = strip, np.arange(4), np.array([0, 4]), np.array([True]), 5, 3
-    >>> clean_rings(*args)[1].tolist(), clean_rings(*args, drop_flat=True)[1].tolist()
-    ([0, 4], [0])
+    >>> clean_rings(*args)[1].tolist()  # a strip there and back: no area
+    [0]
     """
     n = len(vertices)
     if candidates.size == 0:
         return None, offsets, closed
-    survival = _survival(vertices, candidates, offsets, closed, width, height, drop_flat)
+    survival = _survival(vertices, candidates, offsets, closed, width, height)
     ring, duplicate, alive, closed = survival
     if not duplicate.any() and alive.all():
         return None, offsets, closed
@@ -108,10 +106,10 @@ def collapsed_rings(vertices, candidates, offsets, width, height) -> np.ndarray:
     closed = np.ones(offsets.size - 1, dtype=bool)
     if candidates.size == 0:
         return ~closed
-    return ~_survival(vertices, candidates, offsets, closed, width, height, True)[2]
+    return ~_survival(vertices, candidates, offsets, closed, width, height)[2]
 
 
-def _survival(vertices, candidates, offsets, closed, width, height, drop_flat):
+def _survival(vertices, candidates, offsets, closed, width, height):
     """``(ring, duplicate, alive, closed)`` of :func:`clean_rings`' candidates.
 
     `ring` is the ring of each candidate, `duplicate` whether it repeats the
@@ -159,9 +157,8 @@ def _survival(vertices, candidates, offsets, closed, width, height, drop_flat):
         key = np.unique(ring[pick] * stride + pixel[pick])
         distinct = off_centre + np.bincount(key // stride, minlength=lengths.size)
         alive &= distinct >= need
-    if drop_flat:
-        suspect = alive & closed & (centre_count > 0)
-        alive &= ~_flat_rings(vertices, offsets, suspect, on_centre)
+    suspect = alive & closed & (centre_count > 0)
+    alive &= ~_flat_rings(vertices, offsets, suspect, on_centre)
     return ring, duplicate, alive, closed
 
 
