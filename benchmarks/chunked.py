@@ -266,7 +266,7 @@ def cpu_split(image, iso, chunk: int) -> dict:
         in_tasks = sum(traversals)
         start = time.thread_time()
         cases = _chunked.ChunkedCases(lazy, iso)
-        _chunked._stitch(pieces, iso, image.shape, SaddleRule.MEAN, cases)
+        _chunked._stitch(pieces, iso, image.shape, SaddleRule.MEAN, cases, True)
         stitch = time.thread_time() - start
     start = time.thread_time()
     marching_squares(image, iso)
