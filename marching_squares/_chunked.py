@@ -557,15 +557,14 @@ def _joined_fragments(pieces: list[Pieces]) -> Pieces:
     vertices, offsets, _ = _joined_rings(
         field["fragment_vertices"], field["fragment_offsets"], [np.zeros(0, np.int64)] * len(pieces)
     )
-    return Pieces(
-        *_no_pieces()[:RING_FIELDS],
-        vertices,
-        offsets,
-        np.concatenate(field["fragment_on_centre"]),
-        np.concatenate(field["fragment_centre_pixels"]),
-        np.concatenate(field["fragment_on_padding"]),
-        np.concatenate(field["start_keys"]),
-        np.concatenate(field["end_keys"]),
+    return _no_pieces()._replace(
+        fragment_vertices=vertices,
+        fragment_offsets=offsets,
+        fragment_on_centre=np.concatenate(field["fragment_on_centre"]),
+        fragment_centre_pixels=np.concatenate(field["fragment_centre_pixels"]),
+        fragment_on_padding=np.concatenate(field["fragment_on_padding"]),
+        start_keys=np.concatenate(field["start_keys"]),
+        end_keys=np.concatenate(field["end_keys"]),
     )
 
 

@@ -185,7 +185,7 @@ def zero_areas_and_lattice_keys(vertices, offsets, width):
     return _zero_areas(*_as_rings(vertices, offsets), int(width))
 
 
-def _as_rings(vertices, offsets):
+def _as_rings(vertices, offsets) -> tuple[np.ndarray, np.ndarray]:
     vertices = np.asarray(vertices, dtype=np.float64).reshape(-1, 2)
     return vertices, np.asarray(offsets, dtype=np.int64)
 
