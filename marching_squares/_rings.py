@@ -19,6 +19,7 @@ __all__ = [
     "signed_areas",
     "zero_area_rings",
     "zero_areas_and_lattice_keys",
+    "rings_taken",
     "reversed_order",
     "lattice_keys",
     "at_inside_pixel",
@@ -50,6 +51,23 @@ def successors(offsets) -> np.ndarray:
     nonempty = offsets[1:] > offsets[:-1]
     following[offsets[1:][nonempty] - 1] = offsets[:-1][nonempty]
     return following
+
+
+def rings_taken(vertices, offsets, rings) -> tuple[np.ndarray, np.ndarray]:
+    """The vertices and offsets of the chosen `rings` only, one after another.
+
+    Examples
+    --------
+    >>> vertices = np.arange(10.0).reshape(5, 2)
+    >>> picked, picked_offsets = rings_taken(vertices, np.array([0, 2, 5]), np.array([1]))
+    >>> picked[:, 0].tolist(), picked_offsets.tolist()
+    ([4.0, 6.0, 8.0], [0, 3])
+    """
+    starts, stops = offsets[rings], offsets[rings + 1]
+    lengths = stops - starts
+    picked = np.repeat(starts - np.cumsum(lengths) + lengths, lengths)
+    picked += np.arange(picked.size)
+    return vertices[picked], np.concatenate([[0], np.cumsum(lengths)]).astype(np.int64)
 
 
 def ring_of_vertex(offsets) -> np.ndarray:
@@ -203,12 +221,7 @@ def _zero_areas(vertices, offsets, width):
     else:
         undecided = nonempty
     if undecided.size:
-        starts, stops = offsets[undecided], offsets[undecided + 1]
-        lengths = stops - starts
-        picked = np.repeat(starts - np.cumsum(lengths) + lengths, lengths)
-        picked += np.arange(picked.size)
-        local_offsets = np.concatenate([[0], np.cumsum(lengths)])
-        zero[undecided] = signed_areas(vertices[picked], local_offsets) == 0
+        zero[undecided] = signed_areas(*rings_taken(vertices, offsets, undecided)) == 0
     if lattice is None:
         return zero, None, None
     doubled = 2.0 * vertices[lattice]

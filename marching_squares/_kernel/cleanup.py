@@ -12,7 +12,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from .._rings import ring_of_vertex, successors, zero_area_rings
+from .._rings import ring_of_vertex, rings_taken, successors, zero_area_rings
 
 __all__ = [
     "centre_positions",
@@ -186,12 +186,7 @@ def _flat_rings(vertices, offsets, suspect, on_centre) -> np.ndarray:
     lengths = stops - starts
     rings = rings[~_turns_off_centre(vertices, starts, lengths, on_centre, _LOOK_AT)]
     if rings.size:
-        starts, stops = offsets[rings], offsets[rings + 1]
-        lengths = stops - starts
-        picked = np.repeat(starts - np.cumsum(lengths) + lengths, lengths)
-        picked += np.arange(picked.size)
-        local_offsets = np.concatenate([[0], np.cumsum(lengths)])
-        flat[rings] = zero_area_rings(vertices[picked], local_offsets)
+        flat[rings] = zero_area_rings(*rings_taken(vertices, offsets, rings))
     return flat
 
 
