@@ -12,13 +12,34 @@ written once here and vectorized over NumPy arrays:
   underflows;
 * :func:`sign_of_sum` (Shewchuk's grow-expansion): the exact sign of a sum
   of several arrays.
+
+The few cases that the floating-point filters cannot decide go to rational
+arithmetic, also written once here: :func:`rational_orientation` of three
+points and :func:`rational_twice_area` of a ring.  :data:`EPS` and
+:data:`UNDERFLOW` are the constants the filters' error bounds are made of.
 """
 
 from __future__ import annotations
 
+from fractions import Fraction
+
 import numpy as np
 
-__all__ = ["two_sum", "split", "two_product", "sign_of_sum"]
+__all__ = [
+    "EPS",
+    "UNDERFLOW",
+    "two_sum",
+    "split",
+    "two_product",
+    "sign_of_sum",
+    "rational_orientation",
+    "rational_twice_area",
+]
+
+#: Machine epsilon of float64, 2**-52.
+EPS = float(np.finfo(np.float64).eps)
+#: Above the absolute error of two products that underflow (2 * 2**-1075), with room.
+UNDERFLOW = 2.0**-1070
 
 #: Veltkamp's splitter for float64, 2**27 + 1.
 _SPLITTER = 134217729.0
@@ -96,3 +117,38 @@ def sign_of_sum(terms) -> np.ndarray:
     for component in expansion:
         sign = np.where(component != 0, np.sign(component), sign).astype(np.int8)
     return sign
+
+
+def rational_orientation(a, b, c) -> int:
+    """The exact sign (-1, 0 or 1) of the orientation of the points `a`, `b`, `c`.
+
+    Positive when they turn counter-clockwise with the y axis up, zero when
+    they lie on one line; computed in rational arithmetic from the floats.
+
+    Examples
+    --------
+    >>> rational_orientation((0.0, 0.0), (1.0, 0.0), (0.0, 1.0))
+    1
+    >>> rational_orientation((0.0, 0.0), (0.1, 0.1), (0.3, 0.3))
+    0
+    """
+    ax, ay, bx, by, cx, cy = (Fraction(float(v)) for v in (*a, *b, *c))
+    det = (ax - cx) * (by - cy) - (ay - cy) * (bx - cx)
+    return (det > 0) - (det < 0)
+
+
+def rational_twice_area(points) -> Fraction:
+    """Twice the signed area of the closed ring through `points`, exactly.
+
+    The shoelace sum in rational arithmetic: no rounding at all.
+
+    Examples
+    --------
+    >>> rational_twice_area([(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)])
+    Fraction(1, 1)
+    """
+    exact = [(Fraction(float(x)), Fraction(float(y))) for x, y in points]
+    twice = Fraction(0)
+    for (x0, y0), (x1, y1) in zip(exact, exact[1:] + exact[:1], strict=True):
+        twice += x0 * y1 - x1 * y0
+    return twice

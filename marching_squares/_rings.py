@@ -9,9 +9,9 @@ plain arrays, so they work on a :class:`~marching_squares.Contours`, a
 
 from __future__ import annotations
 
-from fractions import Fraction
-
 import numpy as np
+
+from ._exact import EPS, UNDERFLOW, rational_twice_area
 
 __all__ = [
     "successors",
@@ -138,18 +138,13 @@ def signed_areas(vertices, offsets) -> np.ndarray:
     magnitude = np.add.reduceat(np.abs(forward) + np.abs(backward), starts)
     lengths = np.diff(offsets)[nonempty]
     # The last term covers products that underflow (rings a few ulps wide).
-    bound = (lengths + 8) * _EPS * magnitude + (lengths + 1) * _UNDERFLOW
+    bound = (lengths + 8) * EPS * magnitude + (lengths + 1) * UNDERFLOW
     undecided = np.flatnonzero(nonempty)[np.abs(2 * areas[nonempty]) <= bound]
     if undecided.size:
         exact = _exactly_summed(vertices, offsets, undecided)
         for k in undecided[~exact]:
             areas[k] = _rational_area(vertices[offsets[k] : offsets[k + 1]])
     return areas
-
-
-_EPS = float(np.finfo(np.float64).eps)
-#: Above the absolute error of two products that underflow (2 * 2**-1075), with room.
-_UNDERFLOW = 2.0**-1070
 
 
 def zero_area_rings(vertices, offsets) -> np.ndarray:
@@ -276,7 +271,7 @@ def _trapezoid_sums(vertices, terms, starts, stops):
     np.abs(ring_terms, out=ring_terms)
     magnitude = np.add.reduceat(ring_terms, first)
     lengths = stops - starts
-    return twice, (lengths + 8) * _EPS * magnitude + (lengths + 1) * _UNDERFLOW
+    return twice, (lengths + 8) * EPS * magnitude + (lengths + 1) * UNDERFLOW
 
 
 def _exactly_summed(vertices, offsets, rings) -> np.ndarray:
@@ -299,10 +294,7 @@ def _exactly_summed(vertices, offsets, rings) -> np.ndarray:
 
 def _rational_area(ring) -> float:
     """The signed area of one ring (K, 2) in exact rational arithmetic, rounded once."""
-    points = [(Fraction(x), Fraction(y)) for x, y in ring.tolist()]
-    following = points[1:] + points[:1]
-    twice = sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in zip(points, following, strict=True))
-    return float(twice / 2)
+    return float(rational_twice_area(ring.tolist()) / 2)
 
 
 def reversed_order(offsets) -> np.ndarray:

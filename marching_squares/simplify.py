@@ -49,11 +49,10 @@ loop.
 from __future__ import annotations
 
 import numbers
-from fractions import Fraction
 
 import numpy as np
 
-from ._exact import sign_of_sum, two_product, two_sum
+from ._exact import rational_orientation, sign_of_sum, two_product, two_sum
 from ._rings import ring_of_vertex, signed_areas, successors
 from ._validation import nonnegative_finite
 
@@ -67,13 +66,6 @@ _SAFE_SMALL, _SAFE_LARGE = 2.0**-450, 2.0**450
 
 
 # -- exact orientation -----------------------------------------------------------------
-
-
-def _fraction_orientation(a, b, c) -> int:
-    """Exact sign of the orientation of one triple, in rational arithmetic."""
-    ax, ay, bx, by, cx, cy = (Fraction(float(v)) for v in (*a, *b, *c))
-    det = (ax - cx) * (by - cy) - (ay - cy) * (bx - cx)
-    return (det > 0) - (det < 0)
 
 
 def _exact_orientation(a, b, c) -> np.ndarray:
@@ -91,7 +83,7 @@ def _exact_orientation(a, b, c) -> np.ndarray:
     right, right_error = two_product(acy, bcx)
     sign[exact] = sign_of_sum([left_error, -right_error, left, -right])
     for k in np.flatnonzero(~exact):
-        sign[k] = _fraction_orientation(a[k], b[k], c[k])
+        sign[k] = rational_orientation(a[k], b[k], c[k])
     return sign
 
 

@@ -8,10 +8,9 @@ of :mod:`marching_squares.reference.cleanup`; a test holds the two equal.
 
 from __future__ import annotations
 
-from fractions import Fraction
-
 import numpy as np
 
+from .._exact import EPS, UNDERFLOW, rational_orientation
 from .._rings import ring_of_vertex, rings_taken, successors, zero_area_rings
 
 __all__ = [
@@ -352,7 +351,7 @@ def _turns_back(vertices, triples, incoming, outgoing) -> np.ndarray:
     axis_line = ((ix == 0) & (ox == 0)) | ((iy == 0) & (oy == 0))
     result = zero_in | zero_out | (opposite & some_zero & axis_line)
     forward, backward = ix * oy, iy * ox
-    bound = 8 * _EPS * (np.abs(forward) + np.abs(backward)) + _UNDERFLOW
+    bound = 8 * EPS * (np.abs(forward) + np.abs(backward)) + UNDERFLOW
     doubt = np.flatnonzero(opposite & ~some_zero & ~(np.abs(forward - backward) > bound))
     if doubt.size:
         before, at, after = (np.asarray(position)[doubt] for position in triples)
@@ -360,17 +359,11 @@ def _turns_back(vertices, triples, incoming, outgoing) -> np.ndarray:
     return result
 
 
-_EPS = float(np.finfo(np.float64).eps)
-#: Above the absolute error of two products that underflow, with room.
-_UNDERFLOW = 2.0**-1070
-
-
 def _exactly_on_a_line(vertices, before, at, after) -> np.ndarray:
     """Whether each three vertices lie exactly on one line (rational arithmetic)."""
     on_line = np.zeros(before.size, dtype=bool)
     for k, (a, b, c) in enumerate(zip(before.tolist(), at.tolist(), after.tolist(), strict=True)):
-        (ax, ay), (bx, by), (cx, cy) = (map(Fraction, vertices[p].tolist()) for p in (a, b, c))
-        on_line[k] = (bx - ax) * (cy - by) == (by - ay) * (cx - bx)
+        on_line[k] = rational_orientation(vertices[a], vertices[b], vertices[c]) == 0
     return on_line
 
 

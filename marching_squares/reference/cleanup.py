@@ -10,6 +10,8 @@ from __future__ import annotations
 
 from fractions import Fraction
 
+from .._exact import rational_twice_area
+
 __all__ = ["drop_repeated_vertices", "close_returning_chain", "clean_ring", "exact_area"]
 
 
@@ -55,12 +57,7 @@ def exact_area(ring, positions) -> Fraction:
     >>> exact_area([0, 1, 2], [(0, 0), (1, 0), (0, 1)])
     Fraction(1, 2)
     """
-    points = [(Fraction(x), Fraction(y)) for x, y in (positions[vertex] for vertex in ring)]
-    following = points[1:] + points[:1]
-    twice_area = Fraction(0)  # the shoelace sum, with no rounding at all
-    for (x0, y0), (x1, y1) in zip(points, following, strict=True):
-        twice_area += x0 * y1 - x1 * y0
-    return twice_area / 2
+    return rational_twice_area([positions[vertex] for vertex in ring]) / 2
 
 
 def clean_ring(ring, closed, positions) -> tuple[list[int], bool] | None:
