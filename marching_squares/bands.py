@@ -357,7 +357,9 @@ def _lazy_band_cases(values, invalid, low, high):
     return _band_cases(values, invalid, low.iso, high.iso)
 
 
-def _band_of(vertices, offsets, centres, cases, low, high, head_zero, relinked_from=None) -> Band:
+def _band_of(
+    vertices, offsets, centres, cases, low, high, above_high, head_zero, relinked_from=None
+) -> Band:
     """The Band of the given rings, between the results `low` and `high`.
 
     `centres` are the positions and pixel pairs of its vertices on a pixel
@@ -368,7 +370,8 @@ def _band_of(vertices, offsets, centres, cases, low, high, head_zero, relinked_f
     no repeated vertex, spike or collapsed ring.  The rings before it are
     one level's rings as the kernel made them, which keep the polygon
     contract already; of them only those of zero area (`head_zero`, one
-    flag per ring) are dropped.
+    flag per ring) are dropped.  `above_high` (an :class:`_AboveLevel` at
+    hi) says which of the centres are pixels above hi, for the nesting.
     """
     start = len(vertices) if relinked_from is None else relinked_from
     keep, offsets = _tidied(vertices, offsets, start, head_zero)
@@ -390,8 +393,18 @@ def _band_of(vertices, offsets, centres, cases, low, high, head_zero, relinked_f
         low.shape,
         low.saddle,
         upper=high.iso,
+        centres_above_upper=_centres_above(vertices[centres[0]], above_high, low.shape[1]),
         _copy=False,
     )
+
+
+def _centres_above(points, above, width) -> np.ndarray:
+    """Flat indices of the pixels whose centres are `points` and lie above a level."""
+    if points.size == 0:
+        return np.zeros(0, np.int64)
+    cols, rows = points[:, 0].astype(np.int64), points[:, 1].astype(np.int64)
+    hit = above[rows, cols]
+    return np.unique(rows[hit] * width + cols[hit])
 
 
 def _tidied(vertices, offsets, start, head_zero):
@@ -437,6 +450,7 @@ def _band(values, invalid, low, high, below, above) -> Band:
     n_low = len(below)
     if n_low + len(above) == 0:
         return Band.empty(shape, lower, saddle, cases, upper=upper)
+    above_high = _AboveLevel(values, invalid, upper)
     # Points where a vertex at lo and a vertex at hi coincide: pixel centres
     # above hi next to the border or a missing pixel, pixels exactly at hi
     # there, and (without interpolation) the midpoints of grid edges from
@@ -454,8 +468,8 @@ def _band(values, invalid, low, high, below, above) -> Band:
             np.concatenate([below.centre_pixels, above.centre_pixels]),
         )
         head_zero = np.concatenate([below.zero_area, above.zero_area])
-        return _band_of(vertices, offsets, centres, cases, low, high, head_zero)
-    inside = _AboveLevel(values, invalid, lower), _AboveLevel(values, invalid, upper)
+        return _band_of(vertices, offsets, centres, cases, low, high, above_high, head_zero)
+    inside = _AboveLevel(values, invalid, lower), above_high
     sides = (
         _Side(below, below.lattice[shared_below], below.lattice_key[shared_below]),
         _Side(above, above.lattice[shared_above], above.lattice_key[shared_above]),
@@ -463,7 +477,9 @@ def _band(values, invalid, low, high, below, above) -> Band:
     vertices, offsets, centres = _relinked_rings(sides, inside)
     relinked_from = sides[0].kept_count + sides[1].kept_count
     head_zero = np.concatenate([side.rings.zero_area[~side.touched] for side in sides])
-    return _band_of(vertices, offsets, centres, cases, low, high, head_zero, relinked_from)
+    return _band_of(
+        vertices, offsets, centres, cases, low, high, above_high, head_zero, relinked_from
+    )
 
 
 class _Side:
@@ -644,9 +660,19 @@ def _relink(vertices, successor, shared, key, n_low, inside_low, inside_high) ->
     partner[sliver_in] = sliver_out
     taken[sliver_out] = True
 
-    # 3. The rest: an in keeps its own out if it survives and is free;
-    #    otherwise it is an orphan, paired by angle with the orphan outs.
-    keeps = ~sliver & ~out_cut[ins] & ~taken[ins]
+    # 3. The rest: an in keeps its own out if it survives and is free, and
+    #    if its point is not the centre of a pixel above hi; otherwise it is
+    #    an orphan, paired by angle with the orphan outs.  Such a pixel lies
+    #    in the region above hi with a neighbourhood, so every pass of a
+    #    ring through its centre bounds a wedge of its own: the passes only
+    #    meet there because vertices at hi were rounded onto the centre (or
+    #    the stretch of border that they cut out of the band collapsed).
+    keeps = (
+        ~sliver
+        & ~out_cut[ins]
+        & ~taken[ins]
+        & ~at_inside_pixel(vertices[ins, 0], vertices[ins, 1], inside_high)
+    )
     partner[ins[keeps]] = ins[keeps]
     orphan_in = ~sliver & ~keeps
     own_in_free = np.zeros(n, dtype=bool)
@@ -676,13 +702,15 @@ def _relink(vertices, successor, shared, key, n_low, inside_low, inside_high) ->
         # Sort by (point, angle, tie): the outgoing edge just before an
         # incoming one is then the first one clockwise from it.
         sort = np.lexsort((tie, angles, groups))
-        s_group, s_out = groups[sort], is_out[sort]
+        s_group = groups[sort]
         position = np.arange(sort.size)
-        last_out = np.maximum.accumulate(np.where(s_out, position, -1))
         new_group = np.concatenate([[True], s_group[1:] != s_group[:-1]])
         group_of = np.cumsum(new_group) - 1
         group_start = np.flatnonzero(new_group)
         group_end = np.append(group_start[1:], sort.size) - 1
+        _alternate_strips(sort, angles, is_out, group_of, group_start, group_end)
+        s_out = is_out[sort]
+        last_out = np.maximum.accumulate(np.where(s_out, position, -1))
         in_positions = np.flatnonzero(~s_out)
         candidate = last_out[in_positions]
         wrap = candidate < group_start[group_of[in_positions]]
@@ -695,6 +723,44 @@ def _relink(vertices, successor, shared, key, n_low, inside_low, inside_high) ->
     new_successor[ins] = successor[partner[ins]]
     relinked = ins[partner[ins] != ins]
     return remove_spikes(vertices, new_successor, relinked)
+
+
+def _alternate_strips(sort, angles, is_out, group_of, group_start, group_end) -> None:
+    """Order each strip's two edges at a shared point so that ins and outs alternate.
+
+    `sort` orders the orphan edges by (point, angle, tie); `group_of`,
+    `group_start` and `group_end` give each sorted place's point and the
+    places where the points' runs start and end.  Counter-clockwise around
+    a point the band lies after each outgoing edge and before the next
+    incoming one, so the edges alternate.  An incoming and an outgoing edge
+    along the same ray (a strip of zero width) may sort either way by their
+    tie key, which reads the strip's own ends; where the strip lies within
+    a wedge of the band (its ends rounded together with the band's other
+    vertices) that key is wrong, and the edge before the pair says the
+    right order: after an outgoing edge the pair must sort (in, out), after
+    an incoming one (out, in).  Swaps the pairs in `sort` in place.
+    """
+    if sort.size < 3:
+        return
+    s_group, s_angle, s_out = group_of, angles[sort], is_out[sort]
+    same = (s_group[1:] == s_group[:-1]) & (s_angle[1:] == s_angle[:-1])
+    # Places k where exactly the two edges k, k + 1 share their ray, one in and one out.
+    alone = same & np.concatenate([[True], ~same[:-1]]) & np.concatenate([~same[1:], [True]])
+    pair = np.flatnonzero(alone & (s_out[1:] != s_out[:-1]))
+    if pair.size == 0:
+        return
+    in_pair = np.zeros(sort.size, dtype=bool)
+    in_pair[pair] = in_pair[pair + 1] = True
+    position = np.arange(sort.size)
+    last_free = np.maximum.accumulate(np.where(in_pair, -1, position))
+    start, end = group_start[s_group[pair]], group_end[s_group[pair]]
+    before = last_free[np.maximum(pair - 1, 0)]
+    wrap = (pair == 0) | (before < start)
+    before[wrap] = last_free[end[wrap]]  # cyclically: the last free edge of the point
+    known = before >= start
+    swap = known & (s_out[np.maximum(before, 0)] == s_out[pair])
+    at = pair[swap]
+    sort[at], sort[at + 1] = sort[at + 1], sort[at].copy()
 
 
 def _at_either_end(ends, inside) -> np.ndarray:

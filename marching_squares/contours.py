@@ -841,11 +841,19 @@ class Band(Contours):
         band the whole region above `iso`.
     coordinates : (x, y), optional
         As for :class:`Contours`.
+    centres_above_upper : array_like of int, optional
+        The flat indices ``row * W + column`` of the pixels above `upper`
+        through whose centre a ring runs (their vertex at the upper level
+        rounded onto the centre).  The nesting needs them to tell a strip of
+        zero width in the band from a gap; :func:`marching_squares.bands`
+        fills them in.  Default: none.
 
     Attributes
     ----------
     lower, upper : float
         The levels of the band.
+    centres_above_upper : ndarray of int64
+        As passed, sorted and unique.
 
     Examples
     --------
@@ -855,8 +863,9 @@ class Band(Contours):
     """
 
     _upper: float
+    _centres_above_upper: np.ndarray
 
-    __slots__ = ("_upper",)
+    __slots__ = ("_upper", "_centres_above_upper")
 
     def __init__(
         self,
@@ -871,6 +880,7 @@ class Band(Contours):
         *,
         upper=math.inf,
         coordinates=None,
+        centres_above_upper=None,
         _copy=True,
     ):
         super().__init__(
@@ -891,16 +901,46 @@ class Band(Contours):
         if not upper > self._iso:
             raise ValueError(f"upper must be above the lower level {self._iso!r}, got {upper!r}")
         object.__setattr__(self, "_upper", upper)
+        object.__setattr__(
+            self, "_centres_above_upper", _pixel_indices(centres_above_upper, self._shape)
+        )
 
     lower = property(lambda self: self._iso, doc="The lower level (excluded), the same as iso.")
     upper = property(lambda self: self._upper, doc="The upper level (included).")
+    centres_above_upper = property(
+        lambda self: self._centres_above_upper,
+        doc="Flat indices of the pixels above upper that a ring runs through the centre of.",
+    )
 
     def _constructor_arguments(self) -> tuple[tuple, dict]:
         arguments, keywords = super()._constructor_arguments()
-        return arguments, {**keywords, "upper": self._upper}
+        return arguments, {
+            **keywords,
+            "upper": self._upper,
+            "centres_above_upper": self._centres_above_upper,
+        }
 
     def __repr__(self) -> str:
         return (
             f"<Band {self._iso:g} < value <= {self._upper:g}: {len(self)} rings, "
             f"{len(self.vertices)} vertices; image shape {self.shape}, saddle={self.saddle!r}>"
         )
+
+
+def _pixel_indices(indices, shape) -> np.ndarray:
+    """Flat pixel indices as a sorted, unique, read-only int64 array, checked."""
+    if indices is None:
+        return _frozen(np.zeros(0, np.int64), np.int64, copy=False)
+    indices = np.asarray(indices)
+    if indices.ndim != 1 or not (indices.size == 0 or np.issubdtype(indices.dtype, np.integer)):
+        raise TypeError(
+            f"centres_above_upper must be a 1-D array of integers, got {indices.dtype} "
+            f"of shape {indices.shape}"
+        )
+    unique = np.unique(indices.astype(np.int64))
+    if unique.size and not (0 <= unique[0] and unique[-1] < shape[0] * shape[1]):
+        raise ValueError(
+            f"centres_above_upper must be flat pixel indices below {shape[0] * shape[1]} "
+            f"(H * W for shape {shape}), got values from {unique[0]} to {unique[-1]}"
+        )
+    return _frozen(unique, np.int64, copy=False)

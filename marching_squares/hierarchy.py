@@ -24,7 +24,8 @@ sorted once:
    or a saddle cell's diagonal whose end pixels are exactly at iso (a strip
    of zero width outside), or next to a missing pixel or the border (inside).
    The strip is inside iff one of its ends is the centre of an inside pixel
-   (read from ``cases``), and that says which of the two opposite edges is
+   (read from ``cases``) or, in a band, iff exactly one end is a pixel
+   above the upper level, and that says which of the two opposite edges is
    on the left.
 3. The crossings are sorted line by line, top to bottom (an ``argsort`` of a
    float key, refined exactly where keys are within rounding error, over a
@@ -177,6 +178,7 @@ def ring_hierarchy(contours) -> tuple[np.ndarray, np.ndarray]:
     edges = _Edges(contours.vertices, contours.offsets)
     inside = inside_from_cases(contours.cases, contours.shape)
     width = contours.shape[1]
+    pixels = _Pixels(inside, getattr(contours, "centres_above_upper", None))
 
     # Outer boundary or hole, by construction (module docstring, step 3): at
     # a ring's leftmost crossing of its topmost line, the region it encloses
@@ -187,7 +189,7 @@ def ring_hierarchy(contours) -> tuple[np.ndarray, np.ndarray]:
 
     # Lines just below each pixel row (y = r + 0): every ring but the few
     # that hang from a row (or lie flat on it) crosses one.
-    neighbour, inside_right, queried, upwards = _nearest_on_lines(edges, inside, width, below=True)
+    neighbour, inside_right, queried, upwards = _nearest_on_lines(edges, pixels, width, below=True)
     outer[queried] = upwards[queried]
     lonely = np.flatnonzero(~queried)
     if lonely.size:
@@ -195,7 +197,7 @@ def ring_hierarchy(contours) -> tuple[np.ndarray, np.ndarray]:
         # lonely ring ends: every ring that hangs from a row crosses one.
         y = edges.vertices[:, 1]
         rows = np.unique(np.floor(np.maximum.reduceat(y, edges.offsets[:-1])[lonely]))
-        near, right, hit, upwards = _nearest_on_lines(edges, inside, width, below=False, rows=rows)
+        near, right, hit, upwards = _nearest_on_lines(edges, pixels, width, below=False, rows=rows)
         take = lonely[hit[lonely]]
         neighbour[take], inside_right[take] = near[take], right[take]
         outer[take] = upwards[take]
@@ -203,7 +205,7 @@ def ring_hierarchy(contours) -> tuple[np.ndarray, np.ndarray]:
         if flat_rings.size:
             # Rings of zero height: seen from just below the midpoint of one
             # of their edges.
-            near, right = _query_points_below(edges, inside, width, flat_rings)
+            near, right = _query_points_below(edges, pixels, width, flat_rings)
             neighbour[flat_rings], inside_right[flat_rings] = near, right
             x = edges.vertices[:, 0]
             outer[flat_rings] = _through_inside_centres(x, y, edges.offsets, flat_rings, inside)
@@ -284,7 +286,7 @@ class _Edges:
             start = stop
 
 
-def _crossings(edges, positions, rows, inside, *, below):
+def _crossings(edges, positions, rows, pixels, *, below):
     """What the sort needs of the edges at `positions`, which cross the lines at `rows`.
 
     The lines are y = r + 0 (`below`) or y = r - 0.  Returns, per crossing
@@ -304,17 +306,55 @@ def _crossings(edges, positions, rows, inside, *, below):
     # inside lies on the left of every edge, so an edge running downwards has
     # the inside on its -x side.  Of an outside strip's two edges the left
     # one runs downwards; of an inside strip's, the left one runs upwards.
-    # The strip is inside iff one of its ends is an inside pixel's centre
-    # (pixels exactly at iso make outside strips, pixels next to a missing
-    # one or the border inside strips).
-    #
-    # Edges of one level only overlap between pixel centres.  Two edges that
-    # overlap between other points are a band's: its two levels' crossings
-    # coincide after rounding, and the strip between them is in the band.
-    strip_inside = at_inside_pixel(x_row, rows, inside) | at_inside_pixel(x_far, y_far, inside)
-    strip_inside |= ~(_is_centre(x_row, rows) & _is_centre(x_far, y_far))
+    # Which strips are inside: :meth:`_Pixels.strip_inside`.
+    strip_inside = pixels.strip_inside(x_row, rows, x_far, y_far)
     tie = (down == strip_inside).astype(np.int8)  # 0 for the left edge
     return ring, x_row, slope, tie, down, (x_far, y_far)
+
+
+class _Pixels:
+    """What the tie rule of step 2 reads of the pixels.
+
+    `inside` is the mask of the region; `above_upper` (a band's, else
+    empty) the sorted flat indices of the pixels above the band's upper
+    level through whose centres a ring runs.
+    """
+
+    def __init__(self, inside, above_upper=None):
+        self.inside = inside
+        self.width = inside.shape[1]
+        self.above_upper = np.zeros(0, np.int64) if above_upper is None else above_upper
+
+    def strip_inside(self, x0, y0, x1, y1) -> np.ndarray:
+        """Whether the strip of zero width from (x0, y0) to (x1, y1) is inside.
+
+        The segment between the two ends holds no vertex, so it is inside or
+        outside all along.  Between two pixel centres it is inside iff one
+        end is an inside pixel (pixels exactly at iso make outside strips,
+        pixels next to a missing one or the border inside strips), or, in a
+        band, iff exactly one end lies above the upper level: the values
+        along it then run from above the band to below it (or to its lower
+        level exactly), through the band, and its vertices at the upper
+        level were rounded onto that end's centre.
+
+        Edges of one level only overlap between pixel centres.  Two edges
+        that overlap between other points are a band's: its two levels'
+        crossings coincide after rounding, and the strip between them is in
+        the band.
+        """
+        strip = at_inside_pixel(x0, y0, self.inside) | at_inside_pixel(x1, y1, self.inside)
+        strip |= ~(_is_centre(x0, y0) & _is_centre(x1, y1))
+        if self.above_upper.size:
+            strip |= self._above_upper(x0, y0) != self._above_upper(x1, y1)
+        return strip
+
+    def _above_upper(self, x, y) -> np.ndarray:
+        centre = _is_centre(x, y)
+        flat = y[centre].astype(np.int64) * self.width + x[centre].astype(np.int64)
+        result = np.zeros(x.shape, dtype=bool)
+        at = np.minimum(np.searchsorted(self.above_upper, flat), self.above_upper.size - 1)
+        result[centre] = self.above_upper[at] == flat
+        return result
 
 
 def _through_inside_centres(x, y, offsets, rings, inside) -> np.ndarray:
@@ -331,7 +371,7 @@ def _is_centre(x, y) -> np.ndarray:
     return (x == np.floor(x)) & (y == np.floor(y))
 
 
-def _nearest_on_lines(edges, inside, width, *, below, rows=None):
+def _nearest_on_lines(edges, pixels, width, *, below, rows=None):
     """For each ring, the ring crossed just left of its leftmost crossing.
 
     The lines are sorted chunk by chunk (:meth:`_Edges.crossing_chunks`):
@@ -359,7 +399,7 @@ def _nearest_on_lines(edges, inside, width, *, below, rows=None):
     upwards = np.zeros(count, dtype=bool)
     first = np.empty(count, dtype=np.int64)  # scratch: a ring's first place in a chunk
     for positions, row in edges.crossing_chunks(below=below, rows=rows):
-        ring, x_row, slope, tie, down, far = _crossings(edges, positions, row, inside, below=below)
+        ring, x_row, slope, tie, down, far = _crossings(edges, positions, row, pixels, below=below)
         order = _sort_crossings(row, x_row, slope, tie, width, far)
         sorted_ring, sorted_row, sorted_down = ring[order], row[order], down[order]
         places = np.arange(order.size)
@@ -378,7 +418,7 @@ def _nearest_on_lines(edges, inside, width, *, below, rows=None):
     return neighbour, inside_right, queried, upwards
 
 
-def _query_points_below(edges, inside, width, targets):
+def _query_points_below(edges, pixels, width, targets):
     """Nearest crossing left of a point just below an edge of each target.
 
     For rings of zero height (all vertices on one row): the point is the
@@ -398,15 +438,15 @@ def _query_points_below(edges, inside, width, targets):
         if points.size == 0:
             continue
         near, right = _nearest_left_of_points(
-            edges, inside, width, positions, row, q_row[points], q_x[points]
+            edges, pixels, width, positions, row, q_row[points], q_x[points]
         )
         neighbour[points], inside_right[points] = near, right
     return neighbour, inside_right
 
 
-def _nearest_left_of_points(edges, inside, width, positions, row, q_row, q_x):
+def _nearest_left_of_points(edges, pixels, width, positions, row, q_row, q_x):
     """The crossing just left of each point (q_x, q_row + 0), among those of one chunk."""
-    ring, x_row, slope, tie, down, far = _crossings(edges, positions, row, inside, below=True)
+    ring, x_row, slope, tie, down, far = _crossings(edges, positions, row, pixels, below=True)
     n_cross, n_points = positions.size, q_row.size
     rows = np.concatenate([row, q_row])
     order = _sort_crossings(

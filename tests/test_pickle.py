@@ -110,3 +110,19 @@ def test_results_travel_through_a_process_pool():
         assert_same_result(result, contour_in_worker(seed))
     for original, back in zip(fresh_results().values(), echoed, strict=True):
         assert_same_result(back, original)
+
+
+def test_a_band_keeps_its_centres_above_upper_through_pickle_copy_and_subset():
+    image = np.array(
+        [
+            [0.0, 0.0, np.nan, 0.0, 0.0],
+            [5e-324, np.nan, 0.0, 5e-324, 0.0],
+            [-1.0, 0.0, 0.0, 5e-324, 0.0],
+        ]
+    )
+    band = bands(image, -1.0, 0.0, saddle="separate")
+    assert band.centres_above_upper.tolist() == [5]  # the pixel (0, 1) at 5e-324
+    for other in (pickle.loads(pickle.dumps(band)), copy.copy(band), copy.deepcopy(band)):
+        assert other.centres_above_upper.tolist() == [5]
+        assert other.depth.tolist() == band.depth.tolist() == [0, 0, 0]
+    assert not band.centres_above_upper.flags.writeable

@@ -51,9 +51,9 @@ def twice_exact_area(points) -> Fraction:
     )
 
 
-def assert_contract(contours, context="", *, depths=True):
+def assert_contract(contours, context=""):
     """Every ring obeys the polygon contract (module docstring)."""
-    depth = contours.depth if depths and contours.closed.all() else None
+    depth = contours.depth if contours.closed.all() else None
     for k, (ring, closed) in enumerate(zip(contours.rings(), contours.closed, strict=True)):
         points = [tuple(point) for point in ring.tolist()]
         following = points[1:] + points[:1] if closed else points[1:]
@@ -194,16 +194,14 @@ def test_the_reference_keeps_the_contract_on_both_pad_settings(data, saddle, int
 def test_bands_keep_the_contract(data, saddle, interpolate):
     image, iso = data
     band = bands(image, iso - 1.0, iso, saddle=saddle, interpolate=interpolate)
-    # Depths are left out: see test_a_band_ring_beside_a_spike_has_its_own_depth.
-    assert_contract(band, f"iso={iso!r}, saddle={saddle}, image=\n{image!r}", depths=False)
+    assert_contract(band, f"iso={iso!r}, saddle={saddle}, image=\n{image!r}")
 
 
-@pytest.mark.xfail(
-    reason="the band hierarchy puts this ring in its neighbour (reported)", strict=True
-)
 def test_a_band_ring_beside_a_spike_has_its_own_depth():
     # Found by test_bands_keep_the_contract (exploring): ring 0 ends in a spike
-    # along column 0 next to a missing pixel; ring 2, outside it, got depth 1.
+    # along column 0 next to a missing pixel, between the pixel at lo and one
+    # just above hi whose vertex at hi rounds onto its centre.  The spike is
+    # in the band; read as a gap, ring 2 beside it got depth 1.
     image = np.array(
         [[0.0, 0.0, nan, 0.0, 0.0], [5e-324, nan, 0.0, 5e-324, 0.0], [-1.0, 0.0, 0.0, 5e-324, 0.0]]
     )

@@ -12,7 +12,7 @@ from fractions import Fraction
 import numpy as np
 import pytest
 
-from marching_squares import bands, marching_squares, reference
+from marching_squares import Band, bands, marching_squares, reference
 from marching_squares._validation import as_flag, as_index, as_iso, as_levels
 
 NOT_FLAGS = ["False", "no", "", 0, 1, 1.0, None, [True], np.array([True, False])]
@@ -132,3 +132,19 @@ def test_the_cli_refuses_a_level_that_is_not_a_finite_float(
     assert main(argv) == 2
     error = capsys.readouterr().err.strip().splitlines()
     assert len(error) == 1 and message in error[0]
+
+
+@pytest.mark.parametrize(
+    ("indices", "error", "match"),
+    [
+        ([0.5], TypeError, "1-D array of integers"),
+        ([[1]], TypeError, "1-D array of integers"),
+        ([9], ValueError, "below 9"),
+        ([-1], ValueError, "below 9"),
+    ],
+)
+def test_a_band_checks_its_centres_above_upper(indices, error, match):
+    empty = Band.empty((3, 3), 0.0, upper=1.0)
+    arguments, keywords = empty._constructor_arguments()
+    with pytest.raises(error, match=match):
+        Band(*arguments, **{**keywords, "centres_above_upper": indices})

@@ -87,3 +87,62 @@ def test_a_tiny_outer_ring_is_an_outer_ring_whatever_its_rounded_area():
     assert result.parents.tolist() == [-1, -1]
     assert (result.signed_areas() > 0).all()
     assert len(result.shapes()) == 2
+
+
+@st.composite
+def ties_at_both_levels(draw):
+    """Small images of values at lo and hi, an ulp either side, far off, and NaN."""
+    height, width = draw(st.integers(2, 6)), draw(st.integers(2, 7))
+    lo = draw(st.sampled_from([0.0, -1.0, 0.3, -5e-324]))
+    next_up = float(np.nextafter(lo, np.inf))
+    hi = draw(st.sampled_from([lo + 1.0, next_up, float(np.nextafter(next_up, np.inf))]))
+    palette = [np.nextafter(level, side) for level in (lo, hi) for side in (-np.inf, np.inf)]
+    palette += [lo, hi, lo - 1.0, hi + 1.0, 0.5 * (lo + hi), -1e308, 1e308, np.nan]
+    values = draw(st.lists(st.sampled_from(palette), min_size=height * width,
+                           max_size=height * width))  # fmt: skip
+    return np.array(values, dtype=float).reshape(height, width), lo, hi
+
+
+@settings(max_examples=200, deadline=None)
+@given(ties_at_both_levels(), st.sampled_from(SADDLE_RULES), st.booleans())
+def test_fuzz_bands_at_both_levels_and_the_extremes(data, saddle, interpolate):
+    # Vertices of both levels round onto pixel centres and onto each other
+    # here; the re-linking must still pair every edge and keep the contract.
+    # (Ring counts are not compared under flips: a sliver of the band
+    # thinner than the float spacing at its coordinates survives near 0 and
+    # collapses near W - 1.)
+    image, lo, hi = data
+    band = bands(image, lo, hi, saddle=saddle, interpolate=interpolate)
+    assert_polygon_contract(band)
+    assert band.to_shapely().is_valid
+    flipped = bands(image[::-1, ::-1], lo, hi, saddle=saddle, interpolate=interpolate)
+    assert flipped.signed_areas().sum() == pytest.approx(band.signed_areas().sum(), abs=1e-12)
+
+
+def test_a_band_pinched_at_a_pixel_above_hi_is_two_rings_in_every_orientation():
+    # Found by fuzzing: the pixel at 1 + 2**-52 on the top row is above hi;
+    # the band passes it on both sides.  Mirrored, both vertices at hi round
+    # onto its centre, where the band's two parts then touch: the passes
+    # there used to stay linked as they were, one ring through it twice.
+    image = np.array([[0.0, 1.0000000000000002, -1.0, 0.0], [0.0, 0.0, 2.0, 0.0]])
+    for view in (image, image[::-1], image[:, ::-1], image.T):
+        band = bands(view, 0.0, 1.0, saddle="join")
+        assert_polygon_contract(band)
+        assert sorted(band.signed_areas().tolist()) == pytest.approx([0.5, 0.75])
+
+
+def test_a_spike_inside_the_band_at_a_crowded_point_is_relinked():
+    # Found by fuzzing: at (3, 2) every crossing of both levels rounds onto
+    # the centre (1e308 beside -1), and the level at lo runs a spike up to
+    # the pixel at 5e-324 there.  Its two edges' tie said "a strip in the
+    # band", but it lies inside a wedge of the band: two edges in chose the
+    # same edge out ("ambiguous re-linking").
+    image = np.array(
+        [[0.0] * 6, [0.0, 0.0, 0.0, 5e-324, 0.0, 0.0], [0.0, 0.0, 1e308, -1.0, 1e308, 0.0]]
+    )
+    for view in (image, image[::-1], image[:, ::-1], image.T):
+        band = bands(view, 0.0, 1.0, saddle="mean")
+        assert_polygon_contract(band)
+        # The diamond round the pixel at 5e-324, whose corners are the
+        # pixels at 0 and -1; the slivers at the pixels at 1e308 are ~1e-308 wide.
+        assert band.signed_areas().sum() == pytest.approx(2.0, abs=1e-300)
