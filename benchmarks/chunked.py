@@ -279,7 +279,39 @@ def cpu_split(image, iso, chunk: int) -> dict:
         "stitch_cpu": stitch,
         "in_memory_cpu": in_memory,
         "fragment_vertices": sum(len(p.fragment_vertices) for p in pieces),
+        **pool_ceiling(image, iso, lazy.chunks),
     }
+
+
+def pool_ceiling(image, iso, chunks) -> dict:
+    """Wall seconds of the tile tasks alone, one after another and on a plain
+    pool of two threads (no dask, no overlap copies, no stitch): the most two
+    threads can gain on the tasks, whatever the scheduler."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    from marching_squares import _chunked
+
+    tiles = [tile for _, _, tile in _chunked._tiles(chunks)]
+    blocks = [
+        _chunked.as_image(
+            np.ascontiguousarray(image[t.row0 : t.row0 + t.height, t.col0 : t.col0 + t.width])
+        )
+        for t in tiles
+    ]
+
+    def task(k):
+        values, invalid = blocks[k]
+        return _chunked._tile_levels(values, invalid, tiles[k], [iso], SaddleRule.MEAN, True, True)
+
+    with ThreadPoolExecutor(2) as pool:
+        start = time.perf_counter()
+        for k in range(len(tiles)):
+            task(k)
+        serial = time.perf_counter() - start
+        start = time.perf_counter()
+        list(pool.map(task, range(len(tiles))))
+        threaded = time.perf_counter() - start
+    return {"tasks_wall_1t": serial, "tasks_wall_2t": threaded}
 
 
 def split_part(size: int, chunk_sizes, repeats: int) -> list[dict]:
@@ -294,7 +326,8 @@ def split_part(size: int, chunk_sizes, repeats: int) -> list[dict]:
         print(
             f"split {chunk}: tasks {record['tasks_cpu']:.3f} s (traversal "
             f"{record['traversal_cpu']:.3f} s), stitch {record['stitch_cpu']:.3f} s, "
-            f"in memory {record['in_memory_cpu']:.3f} s",
+            f"in memory {record['in_memory_cpu']:.3f} s; tasks on a plain pool: "
+            f"{record['tasks_wall_1t']:.3f} s on 1 thread, {record['tasks_wall_2t']:.3f} s on 2",
             flush=True,
         )
     return records
@@ -355,6 +388,22 @@ def markdown(env, arguments, speed, memory, split=()) -> str:
                 f"{r['stitch_cpu']:.3f} | {r['stitch_cpu'] / total:.0%} | "
                 f"{r['in_memory_cpu']:.3f} | {r['fragment_vertices']} |"
             )
+        lines += [
+            "",
+            "The ceiling of two threads: wall seconds of the same tile tasks alone (no "
+            "dask, no overlap copies, no stitch), one after another and on a plain "
+            "`ThreadPoolExecutor` of two threads; the speed-up is what two threads can "
+            "gain on the tasks, the last column the pool's time against the in-memory call's.",
+            "",
+            "| chunk | tasks 1 thread s | tasks 2 threads s | pool speed-up | in-memory CPU s over pool s |",
+            "| ---: | ---: | ---: | ---: | ---: |",
+        ]
+        lines += [
+            f"| {r['chunk']} | {r['tasks_wall_1t']:.3f} | {r['tasks_wall_2t']:.3f} | "
+            f"{r['tasks_wall_1t'] / r['tasks_wall_2t']:.2f} | "
+            f"{r['in_memory_cpu'] / r['tasks_wall_2t']:.2f} |"
+            for r in split
+        ]
         lines.append("")
     if memory:
         size, chunk = memory[0]["size"], memory[0]["chunk"]
