@@ -67,7 +67,7 @@ def rings_taken(vertices, offsets, rings) -> tuple[np.ndarray, np.ndarray]:
     lengths = stops - starts
     picked = np.repeat(starts - np.cumsum(lengths) + lengths, lengths)
     picked += np.arange(picked.size)
-    return vertices[picked], np.concatenate([[0], np.cumsum(lengths)]).astype(np.int64)
+    return vertices.take(picked, axis=0), np.concatenate([[0], np.cumsum(lengths)]).astype(np.int64)
 
 
 def ring_of_vertex(offsets) -> np.ndarray:
@@ -126,7 +126,9 @@ def signed_areas(vertices, offsets) -> np.ndarray:
     # DEM in degrees, a tile in metres) the products of absolute
     # coordinates would cancel most of their digits.
     ring = ring_of_vertex(offsets)
-    local = vertices - vertices[offsets[:-1][ring]]
+    # take, not fancy indexing: NumPy gathers rows of an (N, 2) array by
+    # ``take(axis=0)`` several times faster.
+    local = vertices - vertices.take(offsets[:-1].take(ring), axis=0)
     x, y = local[:, 0], local[:, 1]
     following = successors(offsets)
     forward, backward = x * y[following], x[following] * y
