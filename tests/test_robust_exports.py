@@ -20,6 +20,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from marching_squares import bands, marching_squares
+from marching_squares.reference.interpolation import edge_fraction
 from marching_squares.saddles import SADDLE_RULES
 
 shapely = pytest.importorskip("shapely")
@@ -130,15 +131,37 @@ def test_fuzz_band_exports(image_and_iso, saddle, interpolate, gap):
     assert_exports_are_sound(bands(image, lo, hi, saddle=saddle, interpolate=interpolate))
 
 
-def test_a_band_hole_sharing_an_edge_with_its_outer_ring_off_the_lattice():
+def test_a_band_whose_levels_cross_at_the_same_rounded_points_is_alike_on_row_0():
     # Both levels (0 and the next float) cross the grid edges next to the
-    # -1e-9 pixels at the same rounded points: the band's hole shares an
-    # edge with its outer ring, between points that are no pixel centres.
+    # -1e-9 pixels at the same rounded points, between no pixel centres, so
+    # the region above hi shares edges with the band's outer boundary.  On
+    # row 0 the level at 5e-324 also crosses the edge below the pixel at 0
+    # at y = 5e-324: that fraction is subnormal and is taken as 0, as any
+    # other row's sum rounds it, so the band is the same one ring on every
+    # row (it was an outer ring and a hole 5e-324 from it on row 0 only).
     image = np.zeros((6, 6))
     image[1, 0], image[1, 1], image[1, 2], image[2, 1] = -1e-9, 1.0, 5e-324, -1e-9
     band = bands(image, 0.0, 5e-324, saddle="separate")
-    assert band.depth.tolist() == [0, 1]
+    lower = bands(np.roll(image, 1, axis=0), 0.0, 5e-324, saddle="separate")
+    assert band.depth.tolist() == lower.depth.tolist() == [0]
+    assert [(ring + [0.0, 1.0]).tolist() for ring in band.rings()] == [
+        ring.tolist() for ring in lower.rings()
+    ]
     assert_exports_are_sound(band)
+
+
+def test_a_subnormal_crossing_fraction_puts_the_vertex_on_the_pixel():
+    # The issue-15 fuzz (bands at both levels): a vertex at (2, 5e-324)
+    # made a notch whose orientation underflows, and GEOS called the
+    # polygon self-intersecting.  The fraction 5e-324 is now 0, as the sum
+    # with any coordinate but 0 makes it; the reference agrees.
+    image = np.array([[0.0, 5e-324, -5e-324, 1.0], [0.0, 0.0, 1.0, 0.0]])
+    band = bands(image, 0.0, 1.0)
+    assert [2.0, 5e-324] not in band.vertices.tolist()
+    assert band.to_shapely().is_valid
+    assert_exports_are_sound(band)
+    assert edge_fraction([0.0], [1.0], 5e-324).tolist() == [0.0]
+    assert edge_fraction([0.0], [1.0], 2.3e-308).tolist() == [2.3e-308]
 
 
 def test_a_band_of_levels_one_ulp_apart_round_a_saddle_of_ties():

@@ -25,12 +25,19 @@ __all__ = [
     "edge_pixels",
     "edge_fraction",
     "QUIET",
+    "SMALLEST_NORMAL",
 ]
 
 #: The floating point errors that :func:`edge_fraction` expects and handles.
 QUIET = {"invalid": "ignore", "divide": "ignore", "over": "ignore"}
 
 _CENTRE_TOLERANCE = 4 * np.finfo(np.float64).eps
+
+#: The smallest normal float64: a crossing fraction below it is taken as 0.
+#: Only at pixel coordinate 0 would it survive the sum ``t + column`` (and
+#: give a coordinate so small that products of two of them underflow, which
+#: no geometry library can orient).
+SMALLEST_NORMAL = np.finfo(np.float64).smallest_normal
 
 
 def edge_fraction(value_out, value_in, iso, interpolate):
@@ -78,6 +85,9 @@ def edge_fraction(value_out, value_in, iso, interpolate):
         fixed[np.isnan(out)] = 1.0
         fixed[out == iso] = 0.0
         t[bad] = fixed
+    # A subnormal t is 0: the vertex is on the outside pixel, as it is
+    # wherever the pixel's coordinate is not 0 and the sum rounds.
+    np.copyto(t, 0.0, where=t < SMALLEST_NORMAL)
     return t
 
 

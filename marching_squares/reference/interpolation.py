@@ -50,7 +50,12 @@ def edge_fraction(value_out, value_in, iso, *, interpolate: bool = True) -> np.n
       -1e308): the same formula on halved values;
     * otherwise the formula above; where it rounds to 1 (a value a hair
       above iso), ``1 - (v_in - iso) / (v_in - v_out)`` instead, which is
-      below 1 when a float can say so.
+      below 1 when a float can say so;
+
+    and a result below the smallest normal float (about 2.2e-308) is 0.
+    Anywhere but at pixel coordinate 0 such a t is lost when it is added to
+    the coordinate; there it would give a coordinate whose products
+    underflow, and the polygon could not be oriented reliably.
 
     Examples
     --------
@@ -80,7 +85,8 @@ def edge_fraction(value_out, value_in, iso, *, interpolate: bool = True) -> np.n
         (linear == 1.0, from_inside),
     ]
     conditions, choices = zip(*rules, strict=True)
-    return np.select(conditions, choices, default=linear)
+    t = np.select(conditions, choices, default=linear)
+    return np.where(t < np.finfo(np.float64).smallest_normal, 0.0, t)
 
 
 def interpolate_vertices(p0, p1, v0, v1, iso, *, interpolate: bool = True) -> np.ndarray:
