@@ -59,6 +59,7 @@ from ._kernel.linking import link_edges
 from ._kernel.pixels import VertexPixels
 from ._kernel.vertices import edge_pixels, place_vertices_in_frame, vertex_tables
 from ._optional import import_optional
+from ._rings import ranges
 from ._validation import as_image
 from .contours import Contours
 
@@ -352,7 +353,7 @@ def _expanded_runs(heads, descending, sizes) -> np.ndarray:
     """The edges of runs one after another: ``head, head +- 1, ...`` for each run.
 
     A running sum of steps (+1 or -1 within a run, the jump to the next
-    run's head at its start), as :func:`_ranges` does.
+    run's head at its start), as :func:`._rings.ranges` does.
     """
     step = np.where(descending, -1, 1)
     starts = np.cumsum(sizes) - sizes
@@ -431,27 +432,6 @@ def _cut_open(vertices, offsets, centre_at, centre_pixels, border, tile):
     centre_pixels = centre_pixels[np.searchsorted(centre_at, index[kept_centre_at])]
     pieces = _as_items(vertices).take(index).view(np.float64).reshape(-1, 2)
     return pieces, offsets, kept_centre_at, centre_pixels, closed
-
-
-def _ranges(starts, lengths) -> np.ndarray:
-    """``start, start + 1, ..., start + length - 1`` of each range, one after another.
-
-    As the running sum of steps: 1 within a range, the jump from the last
-    value of one range to the first of the next at its start (three passes
-    over the result, a third of the time of ``np.repeat`` and ``np.arange``).
-
-    >>> _ranges([5, 0, 9], [2, 0, 3]).tolist()
-    [5, 6, 9, 10, 11]
-    """
-    starts, lengths = np.asarray(starts, np.int64), np.asarray(lengths, np.int64)
-    some = lengths > 0
-    starts, lengths = starts[some], lengths[some]
-    steps = np.ones(int(lengths.sum()), dtype=np.int64)
-    if steps.size:
-        firsts = np.cumsum(lengths[:-1])
-        steps[firsts] = starts[1:] - (starts[:-1] + lengths[:-1] - 1)
-        steps[0] = starts[0]
-    return np.cumsum(steps, out=steps)
 
 
 def _place_vertices(code, order, flat_values, invalid, iso, interpolate, tile):
@@ -597,7 +577,7 @@ def _fragment_order(pieces: Pieces):
     # Every fragment repeats its predecessor's last vertex: skip its first.
     offsets = pieces.fragment_offsets
     lengths = np.diff(offsets)[order] - 1
-    positions = _ranges(offsets[:-1][order] + 1, lengths)
+    positions = ranges(offsets[:-1][order] + 1, lengths)
     ring_offsets = np.zeros(cycle_offsets.size, dtype=np.int64)
     np.cumsum(np.add.reduceat(lengths, cycle_offsets[:-1]), out=ring_offsets[1:])
     return positions, ring_offsets

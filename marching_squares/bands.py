@@ -70,6 +70,7 @@ from ._kernel.pixels import VertexPixels, centre_pixel_pairs
 from ._options import SaddleRule, as_option
 from ._rings import (
     at_inside_pixel,
+    ranges,
     ring_of_vertex,
     successors,
     zero_areas_and_lattice_keys,
@@ -280,7 +281,7 @@ class _Rings:
         long (a band's untouched rings are a few hundred runs of thousands
         of vertices), else with one gather."""
         if starts.size > 64 and len(out) < 256 * starts.size:
-            index = self._index(_positions(starts, stops - starts))
+            index = self._index(ranges(starts, stops - starts))
             np.take(self.source, index, axis=0, out=out, mode="clip")
             return
         at = 0
@@ -299,15 +300,6 @@ class _Rings:
 
     def _index(self, positions) -> np.ndarray:
         return positions if self.index is None else self.index.take(positions)
-
-
-def _positions(starts, lengths) -> np.ndarray:
-    """The positions ``start, start + 1, ..., start + length - 1`` of each range, in order."""
-    lengths = np.asarray(lengths, dtype=np.int64)
-    ends = np.cumsum(lengths)
-    positions = np.repeat(np.asarray(starts, dtype=np.int64) - (ends - lengths), lengths)
-    positions += np.arange(positions.size, dtype=np.int64)
-    return positions
 
 
 def _reversal(offsets) -> np.ndarray:
@@ -498,7 +490,7 @@ class _Side:
         self.touched[np.searchsorted(offsets, shared, side="right") - 1] = True
         touched_rings = np.flatnonzero(self.touched)
         # The positions of the touched rings' vertices, in order.
-        self.taken = _positions(offsets[touched_rings], self.lengths[touched_rings])
+        self.taken = ranges(offsets[touched_rings], self.lengths[touched_rings])
         # The untouched rings, as runs of positions between touched rings.
         starts = np.concatenate([[0], offsets[touched_rings + 1]])
         stops = np.concatenate([offsets[touched_rings], [offsets[-1]]])
@@ -784,7 +776,7 @@ def _glue_runs(successor):
     run_of = np.cumsum(run_start) - 1
     run_order, run_offsets = glue_cycles(run_of.take(successor.take(last)))
     lengths = (last - first + 1).take(run_order)
-    order = _positions(first.take(run_order), lengths)
+    order = ranges(first.take(run_order), lengths)
     ends = np.zeros(lengths.size + 1, dtype=np.int64)
     np.cumsum(lengths, out=ends[1:])
     return order, ends.take(run_offsets)

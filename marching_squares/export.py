@@ -61,6 +61,7 @@ from ._optional import import_optional, install_hint
 from ._options import PixelAnchor, as_option
 from ._rings import (
     lattice_keys,
+    ranges,
     require_closed,
     reversed_order,
     ring_of_vertex,
@@ -123,8 +124,6 @@ def _shape_layout(contours):
         The indices of the rings kept, shape after shape.
     ring_shape : ndarray of int64, shape (K,)
         The shape of each ring of `ring_order`, numbered 0, 1, ... in order.
-    vertex_order : ndarray of int64, shape (N,)
-        Vertex indices in the order of `ring_order`.
     n_shapes : int
     """
     parents, depth = hierarchy_of(contours)
@@ -137,11 +136,19 @@ def _shape_layout(contours):
     renumber = np.cumsum(shape_alive) - 1
     is_hole = depth % 2 == 1
     ring_order = kept[np.lexsort((kept, is_hole[kept], shape[kept]))]
+    return ring_order, renumber[shape[ring_order]], int(shape_alive.sum())
+
+
+def _in_ring_order(vertices, offsets, ring_order) -> np.ndarray:
+    """The vertices of the rings `ring_order`, one ring after another (a copy)."""
+    offsets = np.asarray(offsets)
+    if ring_order.size == len(offsets) - 1 and not (ring_order[1:] < ring_order[:-1]).any():
+        return np.asarray(vertices)  # every ring, in its own order
     lengths = np.diff(offsets)[ring_order]
     new_starts = np.concatenate([[0], np.cumsum(lengths)[:-1]]) if ring_order.size else lengths
-    shift = np.repeat(offsets[:-1][ring_order] - new_starts, lengths)
-    vertex_order = np.arange(int(lengths.sum())) + shift
-    return ring_order, renumber[shape[ring_order]], vertex_order, int(shape_alive.sum())
+    vertex_order = np.repeat(offsets[:-1][ring_order] - new_starts, lengths)
+    vertex_order += np.arange(vertex_order.size)
+    return np.asarray(vertices).take(vertex_order, axis=0)
 
 
 def _dirty_shapes(contours, ring_order, ring_shape, n_shapes) -> np.ndarray:
@@ -182,21 +189,40 @@ def _dirty_shapes(contours, ring_order, ring_shape, n_shapes) -> np.ndarray:
     return dirty
 
 
-def _polygons(contours):
-    """One shapely Polygon per shape (unrepaired), the dirty mask, the rings.
+def _touching_parts(shapely, contours, ring_order, ring_shape) -> np.ndarray:
+    """Valid polygons of the shapes that may touch (:func:`_dirty_shapes`).
 
-    Returns the polygons, the dirty mask, the shapely rings in shape order
-    and the shape of each of those rings (each shape's outer ring first).
+    `ring_order` are their rings, shape after shape, each outer ring first,
+    and `ring_shape` the shape of each.  Each shape becomes one Polygon, the
+    invalid ones are repaired (:func:`_repair`) and all are merged where
+    they touch (:func:`_merge_touching`); returns the polygonal parts.
     """
-    shapely = _import_shapely()
-    ring_order, ring_shape, vertex_order, n_shapes = _shape_layout(contours)
-    vertices = np.asarray(contours.vertices)[vertex_order]
+    ring_shape = np.unique(ring_shape, return_inverse=True)[1]  # 0, 1, ... in order
     lengths = np.diff(np.asarray(contours.offsets))[ring_order]
     rings = shapely.linearrings(
-        vertices, indices=ring_of_vertex(np.concatenate([[0], np.cumsum(lengths)]))
+        _in_ring_order(contours.vertices, contours.offsets, ring_order),
+        indices=ring_of_vertex(np.concatenate([[0], np.cumsum(lengths)])),
     )
     polygons = shapely.polygons(rings, indices=ring_shape)
-    return polygons, _dirty_shapes(contours, ring_order, ring_shape, n_shapes), rings, ring_shape
+    invalid = ~shapely.is_valid(polygons)
+    if invalid.any():
+        polygons[invalid] = _repair(shapely, polygons, np.flatnonzero(invalid), rings, ring_shape)
+    return _polygon_parts(shapely, _merge_touching(shapely, polygons))
+
+
+def _closed_rings(vertices, offsets, ring_order) -> tuple[np.ndarray, np.ndarray]:
+    """The rings `ring_order`, each with its first vertex repeated at its end.
+
+    Returns the vertices, gathered once from `vertices`, and the ring offsets.
+    """
+    offsets = np.asarray(offsets, dtype=np.int64)
+    starts = offsets[:-1][ring_order]
+    closed_lengths = np.diff(offsets)[ring_order] + 1
+    closed_offsets = np.zeros(ring_order.size + 1, dtype=np.int64)
+    np.cumsum(closed_lengths, out=closed_offsets[1:])
+    index = ranges(starts, closed_lengths)
+    index[closed_offsets[1:] - 1] = starts
+    return np.asarray(vertices).take(index, axis=0), closed_offsets
 
 
 def _repair(shapely, polygons, bad, rings, ring_shape):
@@ -272,8 +298,9 @@ def to_shapely(contours):
 
     Notes
     -----
-    Shapes that touch nothing become polygons unchanged, in one vectorized
-    construction; the others are repaired and merged (module docstring).
+    Shapes that touch nothing become polygons unchanged, built in one call
+    from the flat arrays of their vertices; the others are repaired and
+    merged (module docstring).
     Coordinates are those of ``contours.vertices``: pixel coordinates (x, y)
     = (column, row), or the world coordinates the result was made with.
 
@@ -290,19 +317,32 @@ def to_shapely(contours):
     require_closed(contours.closed, "to_shapely")
     if len(contours) == 0:
         return shapely.MultiPolygon()
-    polygons, dirty, rings, ring_shape = _polygons(contours)
-    parts = polygons[~dirty]
+    ring_order, ring_shape, n_shapes = _shape_layout(contours)
+    dirty = _dirty_shapes(contours, ring_order, ring_shape, n_shapes)[ring_shape]
+    coords, ring_offsets = _closed_rings(contours.vertices, contours.offsets, ring_order[~dirty])
+    shape_sizes = np.bincount(ring_shape[~dirty], minlength=n_shapes)
+    polygon_offsets = np.concatenate([[0], np.cumsum(shape_sizes[shape_sizes > 0])])
     if dirty.any():
-        touching = polygons[dirty]
-        invalid = ~shapely.is_valid(touching)
-        if invalid.any():
-            touching[invalid] = _repair(
-                shapely, polygons, np.flatnonzero(dirty)[invalid], rings, ring_shape
+        touching = _touching_parts(shapely, contours, ring_order[dirty], ring_shape[dirty])
+        if touching.size:
+            _, more, (more_rings, more_polygons) = shapely.to_ragged_array(touching)
+            coords = np.concatenate([coords, more])
+            ring_offsets = np.concatenate([ring_offsets, more_rings[1:] + ring_offsets[-1]])
+            polygon_offsets = np.concatenate(
+                [polygon_offsets, more_polygons[1:] + polygon_offsets[-1]]
             )
-        parts = np.concatenate([parts, _polygon_parts(shapely, _merge_touching(shapely, touching))])
-    if parts.size == 1:
-        return parts[0]
-    return shapely.multipolygons(parts)
+    # Straight from the flat arrays: no rings or polygons made on the way
+    # and copied again into the multipolygon.
+    n_parts = polygon_offsets.size - 1
+    if n_parts == 1:
+        return shapely.from_ragged_array(
+            shapely.GeometryType.POLYGON, coords, (ring_offsets, polygon_offsets)
+        )[0]
+    return shapely.from_ragged_array(
+        shapely.GeometryType.MULTIPOLYGON,
+        coords,
+        (ring_offsets, polygon_offsets, np.array([0, n_parts])),
+    )[0]
 
 
 def _polygon_parts(shapely, geometries):
@@ -411,14 +451,12 @@ def _valid_rings(contours):
     """
     if len(contours) == 0:
         return np.zeros((0, 2)), np.zeros(1, np.int64), np.zeros(1, np.int64), True
-    ring_order, ring_shape, vertex_order, n_shapes = _shape_layout(contours)
+    ring_order, ring_shape, n_shapes = _shape_layout(contours)
     if not _dirty_shapes(contours, ring_order, ring_shape, n_shapes).any():
         lengths = np.diff(np.asarray(contours.offsets))[ring_order]
         ring_offsets = np.concatenate([[0], np.cumsum(lengths)])
         polygon_offsets = np.concatenate([[0], np.cumsum(np.bincount(ring_shape))])
-        coords = np.asarray(contours.vertices)
-        if ring_order.size != len(contours) or (ring_order[1:] < ring_order[:-1]).any():
-            coords = coords[vertex_order]  # else every ring is kept, in its own order
+        coords = _in_ring_order(contours.vertices, contours.offsets, ring_order)
         return coords, ring_offsets, polygon_offsets, True
     shapely = _import_shapely()
     parts = shapely.get_parts(to_shapely(contours))
@@ -1021,10 +1059,10 @@ def svg_path_data(contours, precision=3) -> str:
     """
     if not len(contours):
         return ""
-    ring_order, ring_shape, vertex_order, _ = _shape_layout(contours)
+    ring_order, ring_shape, _ = _shape_layout(contours)
     if not ring_order.size:
         return ""
-    vertices = _pixel_positions(contours)[vertex_order]
+    vertices = _in_ring_order(_pixel_positions(contours), contours.offsets, ring_order)
     lengths = np.diff(np.asarray(contours.offsets))[ring_order]
     closes = np.asarray(contours.closed)[ring_order]
     # Every vertex is written " x y"; the first of a shape after '<path d="M', the

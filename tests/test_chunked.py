@@ -23,7 +23,6 @@ from marching_squares import SaddleRule, marching_squares
 from marching_squares import _chunked as chunked_engine
 from marching_squares._chunked import (
     _glue_runs,
-    _ranges,
     _split_chunks,
     _tiles,
     contour_chunked,
@@ -398,13 +397,6 @@ def test_glue_runs_finds_every_cycle(problem):
     for start, stop in zip(offsets[:-1], offsets[1:], strict=True):
         ring = order[start:stop]
         assert np.array_equal(successor[ring], np.roll(ring, -1))
-
-
-@given(st.lists(st.tuples(st.integers(0, 50), st.integers(0, 6)), max_size=8))
-def test_ranges_list_every_range_in_turn(ranges):
-    starts, lengths = [s for s, _ in ranges], [n for _, n in ranges]
-    expected = [k for start, n in ranges for k in range(start, start + n)]
-    assert _ranges(starts, lengths).tolist() == expected
 
 
 def test_large_chunks_are_split_into_nearly_equal_parts():

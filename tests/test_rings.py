@@ -16,6 +16,7 @@ from hypothesis import strategies as st
 from marching_squares._rings import (
     at_inside_pixel,
     lattice_keys,
+    ranges,
     require_closed,
     reversed_order,
     ring_of_vertex,
@@ -104,3 +105,10 @@ def test_require_closed_names_the_caller_and_the_count():
     require_closed(np.zeros(0, bool), "to_svg")
     with pytest.raises(ValueError, match=r"to_svg needs closed rings, but 2 of the 3 .*pad=True"):
         require_closed([True, False, False], "to_svg")
+
+
+@given(st.lists(st.tuples(st.integers(0, 50), st.integers(0, 6)), max_size=8))
+def test_ranges_list_every_range_in_turn(spans):
+    starts, lengths = [s for s, _ in spans], [n for _, n in spans]
+    expected = [k for start, n in spans for k in range(start, start + n)]
+    assert ranges(starts, lengths).tolist() == expected
