@@ -4,7 +4,7 @@
 Run from a checkout::
 
     python benchmarks/memory.py                 # 2000 x 2000
-    python benchmarks/memory.py --size 8000     # the README's figure (needs ~8 GB)
+    python benchmarks/memory.py --size 8000 --steps contour hierarchy shapely  # the README's
     python benchmarks/memory.py --size 500 --steps contour hierarchy shapely
     python benchmarks/memory.py --table benchmarks/results/memory-<machine>.json
 
@@ -158,7 +158,10 @@ def readme_table(path: Path) -> str:
     ]
     for step in STEPS:
         result = data.get(step)
-        if result is None or result["bound"] is None:
+        if result is None:
+            continue
+        if result["bound"] is None:  # no bound stated (to_shapely: GEOS owns the output)
+            lines.append(f"| {NAMES[step]} | {result['peak'] / 2**20:,.0f} | - | - |")
             continue
         lines.append(
             f"| {NAMES[step]} | {result['peak'] / 2**20:,.0f} | {result['bound'] / 2**20:,.0f} "
