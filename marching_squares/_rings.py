@@ -342,9 +342,10 @@ def reversed_order(offsets) -> np.ndarray:
     [2, 1, 0, 4, 3]
     """
     offsets = np.asarray(offsets, dtype=np.int64)
-    ring = ring_of_vertex(offsets)
-    start, stop = offsets[:-1][ring], offsets[1:][ring]
-    return start + stop - 1 - np.arange(int(offsets[-1]), dtype=np.int64)
+    # Two passes over the vertices: each ring's start + stop - 1, less the position.
+    reverse = np.repeat(offsets[:-1] + offsets[1:] - 1, np.diff(offsets))
+    reverse -= np.arange(reverse.size, dtype=np.int64)
+    return reverse
 
 
 def lattice_keys(vertices, width) -> tuple[np.ndarray, np.ndarray]:

@@ -71,6 +71,7 @@ from ._options import SaddleRule, as_option
 from ._rings import (
     at_inside_pixel,
     ranges,
+    reversed_order,
     ring_of_vertex,
     successors,
     zero_areas_and_lattice_keys,
@@ -255,7 +256,7 @@ class _Rings:
 
     def reversed(self) -> _Rings:
         """The same rings, each run backwards (so outer boundaries become holes)."""
-        reverse = _reversal(self.offsets)  # its own inverse: old position -> new
+        reverse = reversed_order(self.offsets)  # its own inverse: old position -> new
         lattice = reverse[self.lattice]
         by_position = np.argsort(lattice)
         return _Rings(
@@ -300,14 +301,6 @@ class _Rings:
 
     def _index(self, positions) -> np.ndarray:
         return positions if self.index is None else self.index.take(positions)
-
-
-def _reversal(offsets) -> np.ndarray:
-    """:func:`~marching_squares._rings.reversed_order`, in two passes over the vertices."""
-    offsets = np.asarray(offsets, dtype=np.int64)
-    reverse = np.repeat(offsets[:-1] + offsets[1:] - 1, np.diff(offsets))
-    reverse -= np.arange(reverse.size, dtype=np.int64)
-    return reverse
 
 
 class _AboveLevel:
