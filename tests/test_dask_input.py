@@ -104,3 +104,17 @@ def test_bands_on_a_masked_dask_array_honour_the_mask():
     lazy = da.ma.masked_array(da.from_array(image, chunks=7), da.from_array(mask, chunks=7))
     ours = bands(lazy, -0.2, 0.4)
     assert canonical(ours) == canonical(bands(masked, -0.2, 0.4))
+
+
+@pytest.mark.parametrize("chunks", [1, 2, 3])
+def test_a_chunked_band_knows_its_centres_above_hi_as_in_memory(chunks):
+    # The band beside a spike (tests/test_polygon_contract.py): the pixel at
+    # 5e-324 above hi = 0 must be known to the nesting, chunked or not.
+    nan = np.nan
+    image = np.array(
+        [[0.0, 0.0, nan, 0.0, 0.0], [5e-324, nan, 0.0, 5e-324, 0.0], [-1.0, 0.0, 0.0, 5e-324, 0.0]]
+    )
+    expected = bands(image, -1.0, 0.0, saddle="separate")
+    chunked = bands(da.from_array(image, chunks=chunks), -1.0, 0.0, saddle="separate")
+    assert chunked.centres_above_upper.tolist() == expected.centres_above_upper.tolist() == [5]
+    assert chunked.depth.tolist() == expected.depth.tolist() == [0, 0, 0]
