@@ -395,7 +395,8 @@ def markdown(env, arguments, speed, memory, split=()) -> str:
             "`ThreadPoolExecutor` of two threads; the speed-up is what two threads can "
             "gain on the tasks, the last column the pool's time against the in-memory call's.",
             "",
-            "| chunk | tasks 1 thread s | tasks 2 threads s | pool speed-up | in-memory CPU s over pool s |",
+            "| chunk | tasks 1 thread s | tasks 2 threads s | pool speed-up "
+            "| in-memory CPU s over pool s |",
             "| ---: | ---: | ---: | ---: | ---: |",
         ]
         lines += [
