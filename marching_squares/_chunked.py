@@ -238,14 +238,20 @@ def _no_pieces() -> Pieces:
     )
 
 
-def _tile_levels(values, invalid, tile, levels, rule, interpolate, pad) -> list[Pieces]:
+def _tile_levels(
+    values, invalid, tile, levels, rule, interpolate, pad, keep_flat=False
+) -> list[Pieces]:
     """:func:`_tile_pieces` at every level (the tile's pixels are read once)."""
     values = np.ascontiguousarray(values)
-    return [_tile_pieces(values, invalid, tile, iso, rule, interpolate, pad) for iso in levels]
+    return [
+        _tile_pieces(values, invalid, tile, iso, rule, interpolate, pad, keep_flat)
+        for iso in levels
+    ]
 
 
-def _tile_pieces(values, invalid, tile, iso, rule, interpolate, pad) -> Pieces:
-    """Contour one tile: the kernel's steps up to the rings, then the cut."""
+def _tile_pieces(values, invalid, tile, iso, rule, interpolate, pad, keep_flat=False) -> Pieces:
+    """Contour one tile: the kernel's steps up to the rings, then the cut
+    (`keep_flat`: keep the rings of zero area, as for a band's levels)."""
     rings = _kernel_rings(values, invalid, iso, rule)
     if rings is None:
         return _no_pieces()
@@ -263,13 +269,13 @@ def _tile_pieces(values, invalid, tile, iso, rule, interpolate, pad) -> Pieces:
     touched[np.searchsorted(offsets, np.flatnonzero(internal), side="right") - 1] = True
     if not touched.any():
         pixels = _global_pixel_pairs(code.take(order[centre_at]), tile)
-        rings = _finished(vertices, offsets, centre_at, pixels, border, tile)
+        rings = _finished(vertices, offsets, centre_at, pixels, border, tile, keep_flat)
         return Pieces(*rings, *_no_pieces()[RING_FIELDS:])
     on_centre = np.zeros(len(vertices), dtype=bool)
     on_centre[centre_at] = True
     in_touched = np.repeat(touched, lengths)
     inner_rings = _inner_rings(
-        vertices, lengths, touched, in_touched, on_centre, code, order, border, tile
+        vertices, lengths, touched, in_touched, on_centre, code, order, border, tile, keep_flat
     )
     fragments = _fragments(vertices, in_touched, on_centre, rings, internal, border, tile)
     return Pieces(*inner_rings, *fragments)
@@ -390,7 +396,9 @@ def _fragments(vertices, in_touched, on_centre, rings, internal, border, tile):
     )
 
 
-def _inner_rings(vertices, lengths, touched, in_touched, on_centre, code, order, border, tile):
+def _inner_rings(
+    vertices, lengths, touched, in_touched, on_centre, code, order, border, tile, keep_flat
+):
     """The rings that no internal side cuts, finished (:func:`_finished`)."""
     kept = ~in_touched
     offsets = np.zeros((~touched).sum() + 1, dtype=np.int64)
@@ -401,10 +409,10 @@ def _inner_rings(vertices, lengths, touched, in_touched, on_centre, code, order,
     centre_at = np.flatnonzero(kept_on_centre)
     kept_vertices = _as_items(vertices)[kept].view(np.float64).reshape(-1, 2)
     kept_border = None if border is None else border[kept]
-    return _finished(kept_vertices, offsets, centre_at, pixels, kept_border, tile)
+    return _finished(kept_vertices, offsets, centre_at, pixels, kept_border, tile, keep_flat)
 
 
-def _finished(vertices, offsets, centre_at, centre_pixels, border, tile):
+def _finished(vertices, offsets, centre_at, centre_pixels, border, tile, keep_flat=False):
     """Whole rings of the padded grid, cut open at the true `border` when
     given (``pad=False``), then cleaned up: the ``rings_*`` of :class:`Pieces`."""
     closed = np.ones(offsets.size - 1, dtype=bool)
@@ -412,7 +420,7 @@ def _finished(vertices, offsets, centre_at, centre_pixels, border, tile):
         vertices, offsets, centre_at, centre_pixels, closed = _cut_open(
             vertices, offsets, centre_at, centre_pixels, border, tile
         )
-    return _cleaned(vertices, offsets, closed, centre_at, centre_pixels, tile)
+    return _cleaned(vertices, offsets, closed, centre_at, centre_pixels, tile, keep_flat)
 
 
 def _cut_open(vertices, offsets, centre_at, centre_pixels, border, tile):
@@ -462,11 +470,13 @@ def _place_vertices(code, order, flat_values, invalid, iso, interpolate, tile):
     return placed.vertices, placed.near_centre, placed.on_padding, internal
 
 
-def _cleaned(vertices, offsets, closed, centre_at, centre_pixels, tile):
+def _cleaned(vertices, offsets, closed, centre_at, centre_pixels, tile, keep_flat=False):
     """:func:`._kernel.cleanup.clean_rings`, applied: (vertices, offsets,
     centre_at, centre_pixels, closed)."""
     width, height = tile.image_width, tile.image_height
-    kept, offsets, closed = clean_rings(vertices, centre_at, offsets, closed, width, height)
+    kept, offsets, closed = clean_rings(
+        vertices, centre_at, offsets, closed, width, height, keep_flat
+    )
     if kept is not None:
         vertices = compact(vertices, kept)
         survives, centre_at = kept_positions(centre_at, kept)
@@ -583,7 +593,7 @@ def _fragment_order(pieces: Pieces):
     return positions, ring_offsets
 
 
-def _stitch(pieces: list[Pieces], iso, shape, rule, cases, pad) -> Contours:
+def _stitch(pieces: list[Pieces], iso, shape, rule, cases, pad, keep_flat=False) -> Contours:
     """The result of one level from all tiles' pieces.
 
     The vertices are written once into the result's array: the rings of
@@ -608,7 +618,7 @@ def _stitch(pieces: list[Pieces], iso, shape, rule, cases, pad) -> Contours:
     ]
     border = None if pad else fragments.fragment_on_padding[positions]
     kept, stitched_offsets, centre_at, centre_pixels, stitched_closed = _finished(
-        stitched, stitched_offsets, centre_at, centre_pixels, border, whole
+        stitched, stitched_offsets, centre_at, centre_pixels, border, whole, keep_flat
     )
     if not np.shares_memory(kept, buffer):  # the cut or the clean-up gathered a new array
         buffer[n_inner : n_inner + len(kept)] = kept
@@ -785,7 +795,9 @@ def _split_chunks(array, longest: int | None = None):
     return array if chunks == array.chunks else array.rechunk(chunks)
 
 
-def contour_chunked_levels(array, levels, *, interpolate, pad, saddle) -> list[Contours]:
+def contour_chunked_levels(
+    array, levels, *, interpolate, pad, saddle, keep_flat=False
+) -> list[Contours]:
     """Contour a 2-D dask array at each of `levels`, chunk by chunk.
 
     Parameters
@@ -799,6 +811,9 @@ def contour_chunked_levels(array, levels, *, interpolate, pad, saddle) -> list[C
         As for :func:`marching_squares.marching_squares`.
     saddle : SaddleRule
         The checked saddle rule.
+    keep_flat : bool, optional
+        Keep the closed rings of zero area (a filled band's levels need
+        them: :func:`._kernel.cleanup.clean_rings`).
 
     Returns
     -------
@@ -824,9 +839,17 @@ def contour_chunked_levels(array, levels, *, interpolate, pad, saddle) -> list[C
             Contours.empty(shape, iso, saddle.value, cases=ChunkedCases(array, iso))
             for iso in levels
         ]
-    per_tile = _map_tiles(array, _tile_levels, list(levels), saddle, interpolate, pad)
+    per_tile = _map_tiles(array, _tile_levels, list(levels), saddle, interpolate, pad, keep_flat)
     return [
-        _stitch([tile[k] for tile in per_tile], iso, shape, saddle, ChunkedCases(array, iso), pad)
+        _stitch(
+            [tile[k] for tile in per_tile],
+            iso,
+            shape,
+            saddle,
+            ChunkedCases(array, iso),
+            pad,
+            keep_flat,
+        )
         for k, iso in enumerate(levels)
     ]
 

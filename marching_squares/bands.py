@@ -159,7 +159,7 @@ def bands(image, lo=None, hi=None, *, levels=None, interpolate=True, saddle="mea
     if lazy is not None:  # chunk by chunk: the levels from the chunked engine
         pixels, invalid = chunked_pixels(_checked_array(lazy))
         results = contour_chunked_levels(
-            lazy, values, interpolate=interpolate, pad=True, saddle=rule
+            lazy, values, interpolate=interpolate, pad=True, saddle=rule, keep_flat=True
         )
     else:
         pixels, invalid = as_image(image)
@@ -182,7 +182,10 @@ def _bands_of_levels(pixels, invalid, levels, rule, interpolate, results=None) -
     """
     width = pixels.shape[1]
     if results is None:
-        results = contour_levels(pixels, invalid, levels, rule, interpolate, True)
+        # The levels keep their rings of zero area: a strip of one level
+        # (pixels above hi between missing ones, say) cuts the same strip
+        # of the other out of the band.
+        results = contour_levels(pixels, invalid, levels, rule, interpolate, True, keep_flat=True)
     results = iter(results)
     low = next(results)
     below = _Rings.of(low, width)

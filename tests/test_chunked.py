@@ -474,9 +474,11 @@ def test_bands_from_chunked_levels(smooth_field, monkeypatch, masked):
     expected = bands(image, levels=levels)
     lazy = chunked(image, (6, 7))
 
-    def chunked_levels(pixels, invalid, levels, rule, interpolate, pad):
+    def chunked_levels(pixels, invalid, levels, rule, interpolate, pad, keep_flat):
         return iter(
-            contour_chunked_levels(lazy, levels, interpolate=interpolate, pad=pad, saddle=rule)
+            contour_chunked_levels(
+                lazy, levels, interpolate=interpolate, pad=pad, saddle=rule, keep_flat=keep_flat
+            )
         )
 
     monkeypatch.setattr(bands_module, "contour_levels", chunked_levels)

@@ -118,3 +118,24 @@ def test_a_chunked_band_knows_its_centres_above_hi_as_in_memory(chunks):
     chunked = bands(da.from_array(image, chunks=chunks), -1.0, 0.0, saddle="separate")
     assert chunked.centres_above_upper.tolist() == expected.centres_above_upper.tolist() == [5]
     assert chunked.depth.tolist() == expected.depth.tolist() == [0, 0, 0]
+
+
+@pytest.mark.parametrize("chunks", [1, 2, 3])
+def test_a_chunked_band_cuts_a_strip_above_hi_out_as_in_memory(chunks):
+    # tests/test_robust_bands.py: the levels keep their rings of zero area.
+    nan, above = np.nan, 1.0000000000000002
+    image = np.array(
+        [
+            [0.0] * 5,
+            [0.0] * 5,
+            [0.0, nan, above, nan, 0.0],
+            [0.0, nan, above, nan, 0.0],
+            [0.0, 0.0, 5e-324, 0.0, 5e-324],
+        ]
+    )
+    expected = bands(image, 0.0, 1.0, interpolate=False)
+    chunked = bands(da.from_array(image, chunks=chunks), 0.0, 1.0, interpolate=False)
+    assert sorted(ring.tolist() for ring in chunked.rings()) == sorted(
+        ring.tolist() for ring in expected.rings()
+    )
+    assert chunked.depth.tolist() == expected.depth.tolist() == [0, 0]

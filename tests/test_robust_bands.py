@@ -146,3 +146,45 @@ def test_a_spike_inside_the_band_at_a_crowded_point_is_relinked():
         # The diamond round the pixel at 5e-324, whose corners are the
         # pixels at 0 and -1; the slivers at the pixels at 1e308 are ~1e-308 wide.
         assert band.signed_areas().sum() == pytest.approx(2.0, abs=1e-300)
+
+
+def test_a_strip_above_hi_between_missing_pixels_is_cut_out_of_the_band():
+    # Found by fuzzing: the column of two pixels at 1 + 2**-52 between
+    # missing pixels is a strip of zero width both above lo and above hi.
+    # The level at hi dropped it as a ring of zero area, so nothing cut the
+    # same strip of the level at lo out of the band: the band's ring kept it
+    # as an antenna, and the hierarchy put the ring beside it inside.
+    nan = np.nan
+    above = 1.0000000000000002
+    image = np.array(
+        [
+            [0.0] * 5,
+            [0.0] * 5,
+            [0.0, nan, above, nan, 0.0],
+            [0.0, nan, above, nan, 0.0],
+            [0.0, 0.0, 5e-324, 0.0, 5e-324],
+        ]
+    )
+    band = bands(image, 0.0, 1.0, interpolate=False)
+    assert_polygon_contract(band)
+    assert band.depth.tolist() == [0, 0]
+    strip = {(2.0, 1.5), (2.0, 2.0)}  # the antenna's points, above hi
+    assert not strip & {tuple(point) for point in band.vertices.tolist()}
+    low = marching_squares(image, 0.0, interpolate=False).signed_areas().sum()
+    high = marching_squares(image, 1.0, interpolate=False).signed_areas().sum()
+    assert band.signed_areas().sum() == pytest.approx(low - high)
+
+
+def test_a_band_level_keeps_its_rings_of_zero_area():
+    # What the band above needs: the kernel's clean-up drops a strip of zero
+    # width unless asked to keep it.
+    from marching_squares import SaddleRule
+    from marching_squares._kernel import contour_levels
+
+    image = np.array([[0.0, 0.0, 0.0], [np.nan, 2.0, np.nan], [np.nan, 2.0, np.nan], [0.0] * 3])
+    dropped, kept = (
+        next(contour_levels(image, np.isnan(image), [1.0], SaddleRule.MEAN, True, True, keep_flat))
+        for keep_flat in (False, True)
+    )
+    assert len(dropped) == 0
+    assert len(kept) == 1 and kept.signed_areas().tolist() == [0.0]

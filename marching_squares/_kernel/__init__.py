@@ -57,12 +57,14 @@ STEPS = (
 _SPLIT_CODES_PIXELS = 2**31
 
 
-def contour(values, invalid, iso, rule, interpolate, pad, on_step) -> Contours:
+def contour(values, invalid, iso, rule, interpolate, pad, on_step, keep_flat=False) -> Contours:
     """Run the kernel on checked input; see :func:`marching_squares.marching_squares`.
 
     `values` is a C-contiguous (H, W) array with H, W >= 2, `invalid` its
     mask of missing pixels or None, `rule` a :class:`~marching_squares.SaddleRule`.
     ``on_step(name)`` is called after each of :data:`STEPS` but the first.
+    `keep_flat` keeps the closed rings of zero area (for filled bands:
+    :func:`.cleanup.clean_rings`).
     """
     height, width = values.shape
     inside = padded_inside(values, iso, invalid)
@@ -123,7 +125,9 @@ def contour(values, invalid, iso, rule, interpolate, pad, on_step) -> Contours:
     del near_centre
     centre_pixels = pixel_pairs(code.take(order[centre_at]), width, height)
     del code, order  # the clean-up needs neither
-    kept, offsets, closed = clean_rings(vertices, centre_at, offsets, closed, width, height)
+    kept, offsets, closed = clean_rings(
+        vertices, centre_at, offsets, closed, width, height, keep_flat
+    )
     if kept is not None:
         vertices = compact(vertices, kept)
         survives, centre_at = kept_positions(centre_at, kept)
@@ -137,13 +141,13 @@ def contour(values, invalid, iso, rule, interpolate, pad, on_step) -> Contours:
     return result
 
 
-def contour_levels(values, invalid, levels, rule, interpolate, pad):
+def contour_levels(values, invalid, levels, rule, interpolate, pad, keep_flat=False):
     """The results of :func:`contour` at each of `levels` in turn, one at a time.
 
     A generator over checked input (`values` of any layout, H or W may be
     below 2): the image is made contiguous once for all levels, and a
     caller that needs two levels at a time (filled bands) can let each
-    result go before the next is made.
+    result go before the next is made.  `keep_flat` as for :func:`contour`.
 
     Examples
     --------
@@ -159,7 +163,7 @@ def contour_levels(values, invalid, levels, rule, interpolate, pad):
         return
     values = np.ascontiguousarray(values)
     for iso in levels:
-        yield contour(values, invalid, iso, rule, interpolate, pad, _ignore_step)
+        yield contour(values, invalid, iso, rule, interpolate, pad, _ignore_step, keep_flat)
 
 
 def _ignore_step(name) -> None:

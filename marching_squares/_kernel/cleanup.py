@@ -36,7 +36,7 @@ def centre_positions(vertices, near_centre) -> np.ndarray:
     return near_index[np.all(near_xy == np.rint(near_xy), axis=1)]
 
 
-def clean_rings(vertices, candidates, offsets, closed, width, height):
+def clean_rings(vertices, candidates, offsets, closed, width, height, keep_flat=False):
     """Merge consecutive coincident vertices and drop collapsed rings.
 
     Parameters are the vertices ring after ring, (N, 2) as (x, y), the
@@ -51,7 +51,9 @@ def clean_rings(vertices, candidates, offsets, closed, width, height):
     interiors.  So only the `candidates` are examined, each identified by
     its pixel.  Closed rings need three distinct vertices and a non-zero
     area (:func:`_flat_rings`), as the polygon contract says; open chains
-    need two distinct vertices.
+    need two distinct vertices.  With `keep_flat`, rings of zero area are
+    kept: a filled band needs a level's strips of zero width, which cut
+    the other level's strips out of the band.
 
     Examples
     --------
@@ -63,7 +65,7 @@ def clean_rings(vertices, candidates, offsets, closed, width, height):
     n = len(vertices)
     if candidates.size == 0:
         return None, offsets, closed
-    survival = _survival(vertices, candidates, offsets, closed, width, height)
+    survival = _survival(vertices, candidates, offsets, closed, width, height, keep_flat)
     ring, duplicate, alive, closed = survival
     if not duplicate.any() and alive.all():
         return None, offsets, closed
@@ -108,7 +110,7 @@ def collapsed_rings(vertices, candidates, offsets, width, height) -> np.ndarray:
     return ~_survival(vertices, candidates, offsets, closed, width, height)[2]
 
 
-def _survival(vertices, candidates, offsets, closed, width, height):
+def _survival(vertices, candidates, offsets, closed, width, height, keep_flat=False):
     """``(ring, duplicate, alive, closed)`` of :func:`clean_rings`' candidates.
 
     `ring` is the ring of each candidate, `duplicate` whether it repeats the
@@ -156,8 +158,9 @@ def _survival(vertices, candidates, offsets, closed, width, height):
         key = np.unique(ring[pick] * stride + pixel[pick])
         distinct = off_centre + np.bincount(key // stride, minlength=lengths.size)
         alive &= distinct >= need
-    suspect = alive & closed & (centre_count > 0)
-    alive &= ~_flat_rings(vertices, offsets, suspect, on_centre)
+    if not keep_flat:
+        suspect = alive & closed & (centre_count > 0)
+        alive &= ~_flat_rings(vertices, offsets, suspect, on_centre)
     return ring, duplicate, alive, closed
 
 
