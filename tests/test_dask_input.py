@@ -12,6 +12,7 @@ import pytest
 
 from marching_squares import bands, isolines, marching_squares
 from tests.geometry import make_smooth_field
+from tests.test_robust_bands import STRIP_ABOVE_HI
 
 da = pytest.importorskip("dask.array")
 
@@ -123,16 +124,7 @@ def test_a_chunked_band_knows_its_centres_above_hi_as_in_memory(chunks):
 @pytest.mark.parametrize("chunks", [1, 2, 3])
 def test_a_chunked_band_cuts_a_strip_above_hi_out_as_in_memory(chunks):
     # tests/test_robust_bands.py: the levels keep their rings of zero area.
-    nan, above = np.nan, 1.0000000000000002
-    image = np.array(
-        [
-            [0.0] * 5,
-            [0.0] * 5,
-            [0.0, nan, above, nan, 0.0],
-            [0.0, nan, above, nan, 0.0],
-            [0.0, 0.0, 5e-324, 0.0, 5e-324],
-        ]
-    )
+    image = STRIP_ABOVE_HI
     expected = bands(image, 0.0, 1.0, interpolate=False)
     chunked = bands(da.from_array(image, chunks=chunks), 0.0, 1.0, interpolate=False)
     assert sorted(ring.tolist() for ring in chunked.rings()) == sorted(

@@ -148,23 +148,26 @@ def test_a_spike_inside_the_band_at_a_crowded_point_is_relinked():
         assert band.signed_areas().sum() == pytest.approx(2.0, abs=1e-300)
 
 
+#: A column of two pixels at 1 + 2**-52 between missing pixels: a strip of
+#: zero width both above lo = 0 and above hi = 1 (also used by
+#: tests/test_dask_input.py).
+STRIP_ABOVE_HI = np.array(
+    [
+        [0.0] * 5,
+        [0.0] * 5,
+        [0.0, np.nan, 1.0000000000000002, np.nan, 0.0],
+        [0.0, np.nan, 1.0000000000000002, np.nan, 0.0],
+        [0.0, 0.0, 5e-324, 0.0, 5e-324],
+    ]
+)
+
+
 def test_a_strip_above_hi_between_missing_pixels_is_cut_out_of_the_band():
-    # Found by fuzzing: the column of two pixels at 1 + 2**-52 between
-    # missing pixels is a strip of zero width both above lo and above hi.
-    # The level at hi dropped it as a ring of zero area, so nothing cut the
-    # same strip of the level at lo out of the band: the band's ring kept it
-    # as an antenna, and the hierarchy put the ring beside it inside.
-    nan = np.nan
-    above = 1.0000000000000002
-    image = np.array(
-        [
-            [0.0] * 5,
-            [0.0] * 5,
-            [0.0, nan, above, nan, 0.0],
-            [0.0, nan, above, nan, 0.0],
-            [0.0, 0.0, 5e-324, 0.0, 5e-324],
-        ]
-    )
+    # Found by fuzzing.  The level at hi dropped the strip as a ring of zero
+    # area, so nothing cut the same strip of the level at lo out of the
+    # band: the band's ring kept it as an antenna, and the hierarchy put the
+    # ring beside it inside.
+    image = STRIP_ABOVE_HI
     band = bands(image, 0.0, 1.0, interpolate=False)
     assert_polygon_contract(band)
     assert band.depth.tolist() == [0, 0]
