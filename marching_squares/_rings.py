@@ -87,8 +87,7 @@ def rings_taken(vertices, offsets, rings) -> tuple[np.ndarray, np.ndarray]:
     """
     starts, stops = offsets[rings], offsets[rings + 1]
     lengths = stops - starts
-    picked = np.repeat(starts - np.cumsum(lengths) + lengths, lengths)
-    picked += np.arange(picked.size)
+    picked = ranges(starts, lengths)
     return vertices.take(picked, axis=0), np.concatenate([[0], np.cumsum(lengths)]).astype(np.int64)
 
 

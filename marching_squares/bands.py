@@ -390,9 +390,8 @@ def _centres_above(points, above, width) -> np.ndarray:
     """Flat indices of the pixels whose centres are `points` and lie above a level."""
     if points.size == 0:
         return np.zeros(0, np.int64)
-    cols, rows = points[:, 0].astype(np.int64), points[:, 1].astype(np.int64)
-    hit = above[rows, cols]
-    return np.unique(rows[hit] * width + cols[hit])
+    hit = points[at_inside_pixel(points[:, 0], points[:, 1], above)].astype(np.int64)
+    return np.unique(hit[:, 1] * width + hit[:, 0])
 
 
 def _tidied(vertices, offsets, start, head_zero):

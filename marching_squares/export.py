@@ -65,6 +65,7 @@ from ._rings import (
     require_closed,
     reversed_order,
     ring_of_vertex,
+    rings_taken,
     signed_areas,
     zero_area_rings,
 )
@@ -140,15 +141,13 @@ def _shape_layout(contours):
 
 
 def _in_ring_order(vertices, offsets, ring_order) -> np.ndarray:
-    """The vertices of the rings `ring_order`, one ring after another (a copy)."""
+    """The vertices of the rings `ring_order`, one ring after another
+    (:func:`~marching_squares._rings.rings_taken`; no copy if that is every
+    ring in its own order)."""
     offsets = np.asarray(offsets)
     if ring_order.size == len(offsets) - 1 and not (ring_order[1:] < ring_order[:-1]).any():
-        return np.asarray(vertices)  # every ring, in its own order
-    lengths = np.diff(offsets)[ring_order]
-    new_starts = np.concatenate([[0], np.cumsum(lengths)[:-1]]) if ring_order.size else lengths
-    vertex_order = np.repeat(offsets[:-1][ring_order] - new_starts, lengths)
-    vertex_order += np.arange(vertex_order.size)
-    return np.asarray(vertices).take(vertex_order, axis=0)
+        return np.asarray(vertices)
+    return rings_taken(np.asarray(vertices), offsets, ring_order)[0]
 
 
 def _dirty_shapes(contours, ring_order, ring_shape, n_shapes) -> np.ndarray:
@@ -198,11 +197,10 @@ def _touching_parts(shapely, contours, ring_order, ring_shape) -> np.ndarray:
     they touch (:func:`_merge_touching`); returns the polygonal parts.
     """
     ring_shape = np.unique(ring_shape, return_inverse=True)[1]  # 0, 1, ... in order
-    lengths = np.diff(np.asarray(contours.offsets))[ring_order]
-    rings = shapely.linearrings(
-        _in_ring_order(contours.vertices, contours.offsets, ring_order),
-        indices=ring_of_vertex(np.concatenate([[0], np.cumsum(lengths)])),
+    vertices, offsets = rings_taken(
+        np.asarray(contours.vertices), np.asarray(contours.offsets), ring_order
     )
+    rings = shapely.linearrings(vertices, indices=ring_of_vertex(offsets))
     polygons = shapely.polygons(rings, indices=ring_shape)
     invalid = ~shapely.is_valid(polygons)
     if invalid.any():
