@@ -38,6 +38,7 @@ when one is active.
 
 from __future__ import annotations
 
+import operator
 import sys
 from typing import NamedTuple
 
@@ -156,44 +157,89 @@ def _tiles(chunks) -> list[tuple[int, int, Tile]]:
     return tiles
 
 
+#: The prefix of the keys of the tile tasks in the dask graph.
+TILE_TASK = "contour-tile"
+
+
 def _map_tiles(array, function, *arguments) -> list:
     """``function(values, invalid, tile, *arguments)`` for every tile, computed by dask.
 
-    Returns the results in the order of :func:`_tiles`.  The tiles are the
-    blocks of ``dask.array.overlap.overlap`` with a depth of one row and one
-    column below and to the right only, so a block of the input is released
-    once its own tile and its neighbours' tiles are made.  One task per tile
-    maps it to a 1 x 1 object block holding its result.
+    Returns the results in the order of :func:`_tiles`.  The graph has one
+    task per tile, which takes its chunk whole and, from the chunks below
+    and to the right, only the first row, column or pixel: small slicing
+    tasks cut those where the chunks are (on a ``dask.distributed`` worker
+    that holds the chunk, a few bytes travel, not the chunk).  The tile task
+    copies its pieces into one contiguous array, which the kernel's first
+    pass then finds in the cache; a chunk of the last row and column of
+    chunks is its own tile, with no copy.  A chunk is released once its own
+    tile and its neighbours' slices are made.
     """
     tiles = _tiles(array.chunks)
     if not tiles:  # an image under two pixels high or wide has no cell
         return []
-    da = _dask("contouring a dask array").array
-    extended = da.overlap.overlap(array, depth={0: (0, 1), 1: (0, 1)}, boundary="none")
-    origins = tuple(np.cumsum((0, *sizes)).tolist() for sizes in array.chunks)
-    results = extended.map_blocks(
-        _run_tile,
-        function,
-        origins,
-        array.shape,
-        arguments,
-        dtype=object,
-        chunks=tuple((1,) * n for n in extended.numblocks),
-        meta=np.empty((0, 0), dtype=object),
-    )
-    (grid,) = _dask("contouring a dask array").compute(results)
-    return [grid[i, j] for i, j, _ in tiles]
+    dask = _dask("contouring a dask array")
+    from dask.delayed import Delayed
+    from dask.highlevelgraph import HighLevelGraph
+
+    token = dask.base.tokenize(array, function, arguments)
+    name, edge = f"{TILE_TASK}-{token}", f"{TILE_TASK}-edge-{token}"
+    n_rows, n_cols = array.numblocks
+    first = slice(0, 1)
+    graph: dict = {}
+
+    def neighbour(i, j, rows, cols):
+        """The key of a slice of chunk (i, j), None beyond the last chunk."""
+        if i >= n_rows or j >= n_cols:
+            return None
+        key = (edge, i, j, rows is first, cols is first)
+        graph[key] = (operator.getitem, (array.name, i, j), (rows, cols))
+        return key
+
+    everything = slice(None)
+    keys = []
+    for i, j, tile in tiles:
+        right = neighbour(i, j + 1, everything, first)
+        below = neighbour(i + 1, j, first, everything)
+        corner = neighbour(i + 1, j + 1, first, first)
+        pieces = ((array.name, i, j), right, below, corner)
+        graph[(name, i, j)] = (_run_tile, function, tile, arguments, *pieces)
+        keys.append((name, i, j))
+    graph[name] = (list, keys)  # one collection to compute: the results in tile order
+    layers = HighLevelGraph.from_collections(name, graph, dependencies=[array])
+    (results,) = dask.compute(Delayed(name, layers))
+    return results
 
 
-def _run_tile(pixels, function, origins, shape, arguments, block_info=None):
-    """One task of :func:`_map_tiles`: the tile's result in a 1 x 1 object array."""
-    i, j = block_info[0]["chunk-location"]
-    out = np.empty((1, 1), dtype=object)
-    if pixels.shape[0] >= 2 and pixels.shape[1] >= 2:
-        tile = Tile(origins[0][i], origins[1][j], *pixels.shape, *shape)
-        values, invalid = as_image(pixels)
-        out[0, 0] = function(values, invalid, tile, *arguments)
-    return out
+def _run_tile(function, tile, arguments, chunk, right, below, corner):
+    """One task of :func:`_map_tiles`: `function` on the tile made of the pieces."""
+    values, invalid = as_image(_tile_pixels(chunk, right, below, corner))
+    return function(values, invalid, tile, *arguments)
+
+
+def _tile_pixels(chunk, right, below, corner):
+    """The chunk with its neighbours' first column, row and pixel (any may be None).
+
+    One contiguous array (a masked array if any piece is masked).
+
+    >>> _tile_pixels(np.zeros((2, 2)), np.ones((2, 1)), None, None).tolist()
+    [[0.0, 0.0, 1.0], [0.0, 0.0, 1.0]]
+    """
+    if right is None and below is None:
+        return chunk
+    rows, cols = chunk.shape
+    pieces = [(chunk, 0, 0), (right, 0, cols), (below, rows, 0), (corner, rows, cols)]
+    pieces = [(piece, row, col) for piece, row, col in pieces if piece is not None]
+    shape = (rows + (below is not None), cols + (right is not None))
+    dtype = np.result_type(*(piece.dtype for piece, _, _ in pieces))
+    values = np.empty(shape, dtype=dtype)
+    masked = any(isinstance(piece, np.ma.MaskedArray) for piece, _, _ in pieces)
+    mask = np.zeros(shape, dtype=bool) if masked else None
+    for piece, row, col in pieces:
+        where = (slice(row, row + piece.shape[0]), slice(col, col + piece.shape[1]))
+        values[where] = np.ma.getdata(piece)
+        if mask is not None:
+            mask[where] = np.ma.getmaskarray(piece)
+    return values if mask is None else np.ma.masked_array(values, mask=mask)
 
 
 # -- one tile ----------------------------------------------------------------

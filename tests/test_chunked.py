@@ -413,7 +413,7 @@ def test_a_single_large_chunk_gives_many_tasks_and_the_same_result(smooth_field,
 
     class Tiles(Callback):
         def _posttask(self, key, result, dsk, state, worker_id):
-            if str(key[0]).startswith("_run_tile"):
+            if str(key[0]).startswith(f"{chunked_engine.TILE_TASK}-") and len(key) == 3:
                 tiles.append(key)  # one tile's pieces
 
     monkeypatch.setattr(chunked_engine, "MAX_CHUNK_SIDE", 8)
