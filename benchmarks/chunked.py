@@ -283,10 +283,21 @@ def cpu_split(image, iso, chunk: int) -> dict:
     }
 
 
+#: The tile task of :func:`pool_ceiling`, for the processes it forks.
+_CEILING_TASK: dict = {}
+
+
+def _ceiling_task(k: int) -> None:
+    _CEILING_TASK["task"](k)  # the pieces stay in the child: only compute is timed
+
+
 def pool_ceiling(image, iso, chunks) -> dict:
-    """Wall seconds of the tile tasks alone, one after another and on a plain
-    pool of two threads (no dask, no overlap copies, no stitch): the most two
-    threads can gain on the tasks, whatever the scheduler."""
+    """Wall seconds of the tile tasks alone (no dask, no copies, no stitch):
+    one after another, on a plain pool of two threads, and on two forked
+    processes, which share no GIL.  The threads' speed-up is what two
+    threads can gain on the tasks, whatever the scheduler; the processes'
+    is what this machine gives two workers with no GIL at all."""
+    import multiprocessing
     from concurrent.futures import ThreadPoolExecutor
 
     from marching_squares import _chunked
@@ -303,15 +314,25 @@ def pool_ceiling(image, iso, chunks) -> dict:
         values, invalid = blocks[k]
         return _chunked._tile_levels(values, invalid, tiles[k], [iso], SaddleRule.MEAN, True, True)
 
-    with ThreadPoolExecutor(2) as pool:
+    _CEILING_TASK["task"] = task
+    indices = range(len(tiles))
+    with (
+        ThreadPoolExecutor(2) as pool,
+        multiprocessing.get_context("fork").Pool(2) as processes,
+    ):
+        processes.map(_ceiling_task, indices, chunksize=1)  # warm up the children ...
+        list(pool.map(task, indices))  # ... and the threads (their malloc arenas)
         start = time.perf_counter()
-        for k in range(len(tiles)):
+        for k in indices:
             task(k)
         serial = time.perf_counter() - start
         start = time.perf_counter()
-        list(pool.map(task, range(len(tiles))))
+        list(pool.map(task, indices))
         threaded = time.perf_counter() - start
-    return {"tasks_wall_1t": serial, "tasks_wall_2t": threaded}
+        start = time.perf_counter()
+        processes.map(_ceiling_task, indices, chunksize=1)
+        forked = time.perf_counter() - start
+    return {"tasks_wall_1t": serial, "tasks_wall_2t": threaded, "tasks_wall_2p": forked}
 
 
 def split_part(size: int, chunk_sizes, repeats: int) -> list[dict]:
@@ -326,8 +347,9 @@ def split_part(size: int, chunk_sizes, repeats: int) -> list[dict]:
         print(
             f"split {chunk}: tasks {record['tasks_cpu']:.3f} s (traversal "
             f"{record['traversal_cpu']:.3f} s), stitch {record['stitch_cpu']:.3f} s, "
-            f"in memory {record['in_memory_cpu']:.3f} s; tasks on a plain pool: "
-            f"{record['tasks_wall_1t']:.3f} s on 1 thread, {record['tasks_wall_2t']:.3f} s on 2",
+            f"in memory {record['in_memory_cpu']:.3f} s; tasks alone: "
+            f"{record['tasks_wall_1t']:.3f} s on 1 thread, {record['tasks_wall_2t']:.3f} s "
+            f"on 2, {record['tasks_wall_2p']:.3f} s on 2 processes",
             flush=True,
         )
     return records
@@ -390,19 +412,21 @@ def markdown(env, arguments, speed, memory, split=()) -> str:
             )
         lines += [
             "",
-            "The ceiling of two threads: wall seconds of the same tile tasks alone (no "
-            "dask, no overlap copies, no stitch), one after another and on a plain "
-            "`ThreadPoolExecutor` of two threads; the speed-up is what two threads can "
-            "gain on the tasks, the last column the pool's time against the in-memory call's.",
+            "The ceilings: wall seconds of the same tile tasks alone (no dask, no copies, "
+            "no stitch), one after another, on a plain `ThreadPoolExecutor` of two threads "
+            "and on two forked processes (no GIL at all); the speed-ups are over one "
+            "thread.  The last column is the best any two-worker run could reach against "
+            "the in-memory call: its CPU time over the processes' time plus the stitch.",
             "",
-            "| chunk | tasks 1 thread s | tasks 2 threads s | pool speed-up "
-            "| in-memory CPU s over pool s |",
-            "| ---: | ---: | ---: | ---: | ---: |",
+            "| chunk | tasks 1 thread s | 2 threads s | threads speed-up | 2 processes s "
+            "| processes speed-up | in-memory over (processes + stitch) |",
+            "| ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
         ]
         lines += [
             f"| {r['chunk']} | {r['tasks_wall_1t']:.3f} | {r['tasks_wall_2t']:.3f} | "
-            f"{r['tasks_wall_1t'] / r['tasks_wall_2t']:.2f} | "
-            f"{r['in_memory_cpu'] / r['tasks_wall_2t']:.2f} |"
+            f"{r['tasks_wall_1t'] / r['tasks_wall_2t']:.2f} | {r['tasks_wall_2p']:.3f} | "
+            f"{r['tasks_wall_1t'] / r['tasks_wall_2p']:.2f} | "
+            f"{r['in_memory_cpu'] / (r['tasks_wall_2p'] + r['stitch_cpu']):.2f} |"
             for r in split
         ]
         lines.append("")
