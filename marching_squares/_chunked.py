@@ -365,6 +365,7 @@ def _glue_runs(successor, seeds):
     once = np.ones(seed_runs.size, dtype=bool)
     once[1:] = seed_runs[1:] != seed_runs[:-1]  # seeds are sorted, so are their runs
     run_order, run_offsets = glue_cycles(run_of.take(successor.take(tails)), seed_runs[once])
+    run_order = run_order.astype(np.intp)  # NumPy's take converts other indices slowly
     sizes = lengths.take(run_order)
     order = _expanded_runs(heads.take(run_order), descending.take(run_order), sizes)
     ends = np.cumsum(sizes)
@@ -377,8 +378,9 @@ def _runs(successor):
     """The maximal runs of consecutive edge numbers that `successor` walks up or down.
 
     Returns each edge's run (int32) and, per run, its first and last edge
-    in walking order, whether it walks down, and its length.  Two edges that
-    follow each other both ways (a cycle of two) are kept apart.
+    in walking order, whether it walks down, and its length (of the dtype
+    of `successor`).  Two edges that follow each other both ways (a cycle
+    of two) are kept apart.
     """
     n = successor.size
     below = np.arange(n - 1, dtype=successor.dtype)
@@ -390,14 +392,15 @@ def _runs(successor):
     np.logical_not(joined, out=new_run[1:])
     run_of = np.cumsum(new_run, dtype=np.int32)
     run_of -= 1
-    firsts = np.flatnonzero(new_run)
-    lengths = np.diff(firsts, append=n)
-    descending = np.zeros(firsts.size, dtype=bool)
-    long_runs = np.flatnonzero(lengths > 1)
-    descending[long_runs] = backward[firsts[long_runs]]
+    firsts = np.flatnonzero(new_run).astype(successor.dtype)
+    lengths = np.diff(firsts, append=successor.dtype.type(n))
     last = lengths - 1
-    heads = firsts + np.where(descending, last, 0)
-    tails = firsts + np.where(descending, 0, last)
+    # A run walks down when its first edge is followed by the one below it
+    # (a run of one edge walks up; its first edge may be the last of all).
+    descending = backward.take(np.minimum(firsts, n - 2)) & (last > 0)
+    downward = last * descending
+    heads = firsts + downward
+    tails = firsts + (last - downward)
     return run_of, heads, tails, descending, lengths
 
 
