@@ -576,29 +576,16 @@ def _edge_keys(code, tile) -> np.ndarray:
 # -- stitching ---------------------------------------------------------------
 
 
-def _joined_rings(vertex_arrays, offset_arrays, position_arrays):
-    """Rings stored one set after another: the vertices, offsets and vertex
-    positions of each set joined, the offsets and positions shifted."""
-    bases = np.cumsum([0, *(len(vertices) for vertices in vertex_arrays)])[:-1].tolist()
-    vertices = np.concatenate([np.zeros((0, 2)), *vertex_arrays])
-    offsets = [offsets[1:] + base for offsets, base in zip(offset_arrays, bases, strict=True)]
-    positions = [at + base for at, base in zip(position_arrays, bases, strict=True)]
-    return (
-        vertices,
-        np.concatenate([np.zeros(1, np.int64), *offsets]).astype(np.int64),
-        np.concatenate([np.zeros(0, np.int64), *positions]).astype(np.int64),
-    )
-
-
 def _joined_fragments(pieces: list[Pieces]) -> Pieces:
-    """The fragments of all tiles as one :class:`Pieces` (with no rings)."""
+    """The fragments of all tiles as one :class:`Pieces` (with no rings), but
+    for their vertices, which stay in the tiles' arrays: ``fragment_vertices``
+    is empty and ``fragment_offsets`` numbers the vertices of all tiles one
+    after another."""
     field = {name: [getattr(p, name) for p in pieces] for name in Pieces._fields[RING_FIELDS:]}
-    vertices, offsets, _ = _joined_rings(
-        field["fragment_vertices"], field["fragment_offsets"], [np.zeros(0, np.int64)] * len(pieces)
-    )
+    bases = np.cumsum([0, *(len(p.fragment_vertices) for p in pieces)])[:-1].tolist()
+    ends = [p.fragment_offsets[1:] for p in pieces]
     return _no_pieces()._replace(
-        fragment_vertices=vertices,
-        fragment_offsets=offsets,
+        fragment_offsets=np.concatenate([np.zeros(1, np.int64), _shifted(ends, bases)]),
         fragment_on_centre=np.concatenate(field["fragment_on_centre"]),
         fragment_centre_pixels=np.concatenate(field["fragment_centre_pixels"]),
         fragment_on_padding=np.concatenate(field["fragment_on_padding"]),
@@ -621,25 +608,89 @@ def _fragment_successors(start_keys, end_keys) -> np.ndarray:
     return successor
 
 
-def _fragment_order(pieces: Pieces):
-    """How the fragments of all tiles join into rings.
+class FragmentOrder(NamedTuple):
+    """How the fragments of all tiles join into rings (:func:`_fragment_order`).
 
-    Returns the positions of the fragment vertices in ring order (the
-    repeated vertex where two fragments meet taken once) and the ring
-    offsets.
+    Every fragment repeats its predecessor's last vertex, which the rings
+    take once: fragment ``order[k]`` gives the ring vertices ``lengths[k]``
+    from ``starts[k]`` on (all of its vertices but the first), and
+    ``ring_offsets`` are the offsets of the stitched rings.
     """
+
+    order: np.ndarray
+    starts: np.ndarray
+    lengths: np.ndarray
+    ring_offsets: np.ndarray
+
+    def positions(self, flagged: np.ndarray, offsets: np.ndarray):
+        """Where the fragment vertices `flagged` (sorted positions in the
+        fragments' numbering, `offsets`) are in the rings.
+
+        Returns the ring positions, sorted, and for each the index into
+        `flagged` of the vertex there; a fragment's first vertex is not in
+        the rings (its predecessor's last is).
+        """
+        fragment = np.searchsorted(offsets, flagged, side="right") - 1
+        within = flagged - offsets[fragment]
+        kept = np.flatnonzero(within > 0)
+        start = np.empty(self.order.size, dtype=np.int64)
+        start[self.order] = self.starts
+        at = start[fragment[kept]] + within[kept] - 1
+        by_position = np.argsort(at, kind="stable")
+        return at[by_position], kept[by_position]
+
+
+def _fragment_order(pieces: Pieces) -> FragmentOrder:
+    """How the fragments of all tiles join into rings (:class:`FragmentOrder`)."""
     start_keys, end_keys = pieces.start_keys, pieces.end_keys
+    none = np.zeros(0, np.int64)
     if start_keys.size == 0:
-        return np.zeros(0, np.int64), np.zeros(1, np.int64)
+        return FragmentOrder(none, none, none, np.zeros(1, np.int64))
     successor = _fragment_successors(start_keys, end_keys)
     order, cycle_offsets = glue_cycles(successor.astype(np.int32), np.arange(start_keys.size))
-    # Every fragment repeats its predecessor's last vertex: skip its first.
-    offsets = pieces.fragment_offsets
-    lengths = np.diff(offsets)[order] - 1
-    positions = ranges(offsets[:-1][order] + 1, lengths)
+    order = order.astype(np.intp)
+    lengths = np.diff(pieces.fragment_offsets).take(order) - 1
+    ends = np.cumsum(lengths)
     ring_offsets = np.zeros(cycle_offsets.size, dtype=np.int64)
-    np.cumsum(np.add.reduceat(lengths, cycle_offsets[:-1]), out=ring_offsets[1:])
-    return positions, ring_offsets
+    ring_offsets[1:] = ends[cycle_offsets[1:] - 1]
+    return FragmentOrder(order, ends - lengths, lengths, ring_offsets)
+
+
+def _copy_fragments(pieces: list[Pieces], offsets, stitched: FragmentOrder, out) -> None:
+    """Write the fragments' vertices into `out` in ring order, each but its first.
+
+    `offsets` number the fragment vertices of all tiles one after another
+    (:func:`_joined_fragments`).  The copies are slices, one per fragment,
+    straight from the tiles' arrays: fragments are few and long (a few
+    thousand on a 4096 x 4096 field in 1024 x 1024 chunks, hundreds of
+    vertices each), so this is a memory copy and no gather.  When they are
+    short (chunks of a few pixels), one gather of positions is cheaper.
+    """
+    counts = [len(piece.fragment_offsets) - 1 for piece in pieces]
+    if stitched.order.size > _SLICED_FRAGMENTS * len(out) // 1024:
+        joined = np.concatenate([np.zeros((0, 2)), *(p.fragment_vertices for p in pieces)])
+        positions = ranges(offsets[:-1][stitched.order] + 1, stitched.lengths)
+        np.take(_as_items(joined), positions, out=_as_items(out))
+        return
+    tile_of = np.repeat(np.arange(len(pieces)), counts)
+    bases = np.cumsum([0, *(len(piece.fragment_vertices) for piece in pieces)])
+    firsts = offsets[:-1] - bases[tile_of]  # each fragment's first vertex in its tile
+    rows = zip(
+        tile_of[stitched.order].tolist(),
+        (firsts[stitched.order] + 1).tolist(),
+        stitched.starts.tolist(),
+        stitched.lengths.tolist(),
+        strict=True,
+    )
+    arrays = [piece.fragment_vertices for piece in pieces]
+    for tile, first, start, length in rows:
+        out[start : start + length] = arrays[tile][first : first + length]
+
+
+#: Fragments per 1024 stitched vertices above which :func:`_copy_fragments`
+#: gathers instead of copying slices (a slice costs about as much as
+#: gathering a few hundred vertices).
+_SLICED_FRAGMENTS = 8
 
 
 def _stitch(pieces: list[Pieces], iso, shape, rule, cases, pad, keep_flat=False) -> Contours:
@@ -652,20 +703,24 @@ def _stitch(pieces: list[Pieces], iso, shape, rule, cases, pad, keep_flat=False)
     whole = Tile(0, 0, shape[0], shape[1], shape[0], shape[1])
     pieces = pieces or [_no_pieces()]
     fragments = _joined_fragments(pieces)
-    positions, stitched_offsets = _fragment_order(fragments)
+    stitched_order = _fragment_order(fragments)
+    stitched_offsets = stitched_order.ring_offsets
     counts = [len(piece.rings_vertices) for piece in pieces]
     n_inner = sum(counts)
-    buffer = np.empty((n_inner + positions.size, 2))
+    buffer = np.empty((n_inner + int(stitched_offsets[-1]), 2))
     np.concatenate([piece.rings_vertices for piece in pieces], out=buffer[:n_inner])
     stitched = buffer[n_inner:]
-    # Gathered as 16-byte items (one complex per vertex): a faster take.
-    np.take(_as_items(fragments.fragment_vertices), positions, out=_as_items(stitched))
-    on_centre = fragments.fragment_on_centre
-    centre_at = np.flatnonzero(on_centre[positions])
-    centre_pixels = fragments.fragment_centre_pixels[
-        np.searchsorted(np.flatnonzero(on_centre), positions[centre_at])
-    ]
-    border = None if pad else fragments.fragment_on_padding[positions]
+    offsets = fragments.fragment_offsets
+    _copy_fragments(pieces, offsets, stitched_order, stitched)
+    centre_at, on_centre = stitched_order.positions(
+        np.flatnonzero(fragments.fragment_on_centre), offsets
+    )
+    centre_pixels = fragments.fragment_centre_pixels[on_centre]
+    border = None
+    if not pad:
+        border = np.zeros(len(stitched), dtype=bool)
+        at, _ = stitched_order.positions(np.flatnonzero(fragments.fragment_on_padding), offsets)
+        border[at] = True
     kept, stitched_offsets, centre_at, centre_pixels, stitched_closed = _finished(
         stitched, stitched_offsets, centre_at, centre_pixels, border, whole, keep_flat
     )

@@ -172,6 +172,18 @@ def test_smooth_field_every_chunking(smooth_field, chunks, pad):
         assert_same_result(*contour_both(image, chunks, iso, pad=pad))
 
 
+@pytest.mark.parametrize("sliced", [0, 10**9])  # always gather, always copy slices
+@pytest.mark.parametrize("pad", [True, False])
+def test_fragments_copied_as_slices_or_gathered(smooth_field, monkeypatch, sliced, pad):
+    """Both ways of writing the stitched fragments give the in-memory rings,
+    values exactly at iso and pixel centres on the chunk borders included."""
+    monkeypatch.setattr(chunked_engine, "_SLICED_FRAGMENTS", sliced)
+    image = smooth_field((37, 41), seed=12, sigma=3.0)
+    image[::6, :] = np.round(image[::6, :], 1)  # rows of values at the levels below
+    for chunks, iso in [((9, 10), 0.0), ((1, 41), 0.1), ((37, 7), -0.1), ((5, 5), 0.3)]:
+        assert_same_result(*contour_both(image, chunks, iso, pad=pad))
+
+
 def test_one_ring_through_every_chunk():
     """A disc cut by every chunk border, in chunks of one pixel."""
     yy, xx = np.mgrid[:12, :12]
