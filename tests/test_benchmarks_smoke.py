@@ -301,7 +301,7 @@ def test_chunked_benchmark_splits_the_cpu_time_of_the_tiles_and_the_stitch():
     assert split["tiles"] == 9 and split["fragment_vertices"] > 0
     assert 0 <= split["traversal_cpu"] <= split["tasks_cpu"]
     assert split["stitch_cpu"] > 0 and split["in_memory_cpu"] > 0
-    assert split["tasks_wall_1t"] > 0 and split["tasks_wall_2t"] > 0
+    assert split["tasks_wall_1t"] > 0 and split["tasks_wall_2t"] > 0 and split["tasks_wall_2p"] > 0
     report = chunked.markdown(
         {"machine": "m", "date": "d", "commit": "c", "python": "3"}
         | {"load_average_start": [0], "load_average_end": [0]},
@@ -312,3 +312,4 @@ def test_chunked_benchmark_splits_the_cpu_time_of_the_tiles_and_the_stitch():
     )
     assert "| 32 | 9 |" in report
     assert "plain `ThreadPoolExecutor` of two threads" in report
+    assert "two forked processes (no GIL at all)" in report
