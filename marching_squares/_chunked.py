@@ -612,9 +612,10 @@ class FragmentOrder(NamedTuple):
     """How the fragments of all tiles join into rings (:func:`_fragment_order`).
 
     Every fragment repeats its predecessor's last vertex, which the rings
-    take once: fragment ``order[k]`` gives the ring vertices ``lengths[k]``
-    from ``starts[k]`` on (all of its vertices but the first), and
-    ``ring_offsets`` are the offsets of the stitched rings.
+    take once: fragment ``f`` gives the ring vertices ``lengths[f]`` from
+    ``starts[f]`` on (all of its vertices but the first).  ``order`` lists
+    the fragments in ring order, and ``ring_offsets`` are the offsets of the
+    stitched rings.
     """
 
     order: np.ndarray
@@ -633,9 +634,7 @@ class FragmentOrder(NamedTuple):
         fragment = np.searchsorted(offsets, flagged, side="right") - 1
         within = flagged - offsets[fragment]
         kept = np.flatnonzero(within > 0)
-        start = np.empty(self.order.size, dtype=np.int64)
-        start[self.order] = self.starts
-        at = start[fragment[kept]] + within[kept] - 1
+        at = self.starts[fragment[kept]] + within[kept] - 1
         by_position = np.argsort(at, kind="stable")
         return at[by_position], kept[by_position]
 
@@ -649,11 +648,13 @@ def _fragment_order(pieces: Pieces) -> FragmentOrder:
     successor = _fragment_successors(start_keys, end_keys)
     order, cycle_offsets = glue_cycles(successor.astype(np.int32), np.arange(start_keys.size))
     order = order.astype(np.intp)
-    lengths = np.diff(pieces.fragment_offsets).take(order) - 1
-    ends = np.cumsum(lengths)
+    lengths = np.diff(pieces.fragment_offsets) - 1
+    ends = np.cumsum(lengths.take(order))
+    starts = np.empty(order.size, dtype=np.int64)
+    starts[order] = ends - lengths.take(order)
     ring_offsets = np.zeros(cycle_offsets.size, dtype=np.int64)
     ring_offsets[1:] = ends[cycle_offsets[1:] - 1]
-    return FragmentOrder(order, ends - lengths, lengths, ring_offsets)
+    return FragmentOrder(order, starts, lengths, ring_offsets)
 
 
 def _copy_fragments(pieces: list[Pieces], offsets, stitched: FragmentOrder, out) -> None:
@@ -666,25 +667,23 @@ def _copy_fragments(pieces: list[Pieces], offsets, stitched: FragmentOrder, out)
     vertices each), so this is a memory copy and no gather.  When they are
     short (chunks of a few pixels), one gather of positions is cheaper.
     """
-    counts = [len(piece.fragment_offsets) - 1 for piece in pieces]
+    arrays = [piece.fragment_vertices for piece in pieces]
     if stitched.order.size > _SLICED_FRAGMENTS * len(out) // 1024:
-        joined = np.concatenate([np.zeros((0, 2)), *(p.fragment_vertices for p in pieces)])
-        positions = ranges(offsets[:-1][stitched.order] + 1, stitched.lengths)
+        joined = np.concatenate([np.zeros((0, 2)), *arrays])
+        first = offsets[:-1].take(stitched.order) + 1
+        positions = ranges(first, stitched.lengths.take(stitched.order))
         np.take(_as_items(joined), positions, out=_as_items(out))
         return
-    tile_of = np.repeat(np.arange(len(pieces)), counts)
-    bases = np.cumsum([0, *(len(piece.fragment_vertices) for piece in pieces)])
-    firsts = offsets[:-1] - bases[tile_of]  # each fragment's first vertex in its tile
+    counts = [len(piece.fragment_offsets) - 1 for piece in pieces]
     rows = zip(
-        tile_of[stitched.order].tolist(),
-        (firsts[stitched.order] + 1).tolist(),
+        np.repeat(np.arange(len(pieces)), counts).tolist(),  # each fragment's tile
+        np.concatenate([piece.fragment_offsets[:-1] + 1 for piece in pieces]).tolist(),
         stitched.starts.tolist(),
         stitched.lengths.tolist(),
         strict=True,
     )
-    arrays = [piece.fragment_vertices for piece in pieces]
-    for tile, first, start, length in rows:
-        out[start : start + length] = arrays[tile][first : first + length]
+    for tile, second, start, length in rows:
+        out[start : start + length] = arrays[tile][second : second + length]
 
 
 #: Fragments per 1024 stitched vertices above which :func:`_copy_fragments`
