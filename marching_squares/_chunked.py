@@ -327,6 +327,17 @@ def _tile_pieces(values, invalid, tile, iso, rule, interpolate, pad, keep_flat=F
     return Pieces(*inner_rings, *fragments)
 
 
+#: Edges per block in a tile's linking and vertex placement: the in-memory
+#: kernel's :data:`._kernel.blocks.BLOCK_SIZE` is tuned for the cache, but a
+#: tile runs on a thread beside others, and every NumPy call on a long array
+#: lets the GIL go and waits to take it back.  Fewer, longer calls wait less
+#: often: with two threads on a 4096 x 4096 field in 1024 x 1024 tiles
+#: (about 240,000 edges each, so one block), the tile tasks took 5-12% less
+#: wall time than with the kernel's blocks, and the same time on one thread.
+#: The cap bounds a tile's temporaries (tens of MB) whatever its edges.
+TILE_BLOCK_SIZE = 1 << 20
+
+
 def _kernel_rings(values, invalid, iso, rule):
     """The kernel's steps up to the rings, on a tile: the edge codes, the
     edges ring after ring and the ring offsets; None if nothing is crossed."""
@@ -340,7 +351,7 @@ def _kernel_rings(values, invalid, iso, rule):
     del inside
     saddle_at, joined = saddle_joins(cases, cells, flat_values, invalid, iso, rule, width + 2)
     code = _edge_codes(cells, cases, saddle_at, joined)
-    successor = link_edges(code, cells, width + 2)
+    successor = link_edges(code, cells, width + 2, block_size=TILE_BLOCK_SIZE)
     order, offsets = _glue_runs(successor, ring_seeds(cases, code, saddle_at))
     return code, order, offsets
 
@@ -512,6 +523,7 @@ def _place_vertices(code, order, flat_values, invalid, iso, interpolate, tile):
         origin=(tile.row0, tile.col0),
         image_shape=(tile.image_height, tile.image_width),
         cut_sides=tuple(not side for side in tile.true_sides),
+        block_size=TILE_BLOCK_SIZE,
     )
     internal = placed.on_cut
     if internal is None:  # no side of the tile is cut

@@ -184,6 +184,17 @@ def test_fragments_copied_as_slices_or_gathered(smooth_field, monkeypatch, slice
         assert_same_result(*contour_both(image, chunks, iso, pad=pad))
 
 
+@pytest.mark.parametrize("block_size", [1, 7, 1 << 20])
+def test_tiles_in_any_block_size_match_in_memory(smooth_field, monkeypatch, block_size):
+    """The tiles' blocks of edges (linking, vertex placement) change no bit,
+    down to blocks of one edge, with NaN and saddles in the tiles."""
+    monkeypatch.setattr(chunked_engine, "TILE_BLOCK_SIZE", block_size)
+    image = smooth_field((29, 33), seed=5, sigma=1.5)
+    image[3, 4:9] = np.nan
+    for chunks, pad, saddle in [((8, 9), True, "mean"), ((29, 5), False, "asymptotic")]:
+        assert_same_result(*contour_both(image, chunks, 0.1, pad=pad, saddle=saddle))
+
+
 def test_one_ring_through_every_chunk():
     """A disc cut by every chunk border, in chunks of one pixel."""
     yy, xx = np.mgrid[:12, :12]

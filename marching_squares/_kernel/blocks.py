@@ -13,10 +13,14 @@ from __future__ import annotations
 BLOCK_SIZE = 1 << 15
 
 
-def blocks(n: int):
-    """Slices that cover ``range(n)`` in blocks of :data:`BLOCK_SIZE`.
+def blocks(n: int, size: int | None = None):
+    """Slices that cover ``range(n)`` in blocks of `size` elements
+    (default :data:`BLOCK_SIZE`, read at each call).
 
     >>> [(s.start, s.stop) for s in blocks(BLOCK_SIZE + 1)]
     [(0, 32768), (32768, 32769)]
+    >>> [(s.start, s.stop) for s in blocks(5, size=4)]
+    [(0, 4), (4, 5)]
     """
-    return (slice(start, min(start + BLOCK_SIZE, n)) for start in range(0, n, BLOCK_SIZE))
+    size = BLOCK_SIZE if size is None else size
+    return (slice(start, min(start + size, n)) for start in range(0, n, size))

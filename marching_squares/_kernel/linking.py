@@ -21,7 +21,7 @@ from .edge_codes import EDGE_TABLES, cells_and_entries
 __all__ = ["link_edges"]
 
 
-def link_edges(code, cells, padded_width, out=None):
+def link_edges(code, cells, padded_width, out=None, block_size=None):
     """The successor of every edge, as positions into `code`.
 
     Parameters
@@ -36,6 +36,8 @@ def link_edges(code, cells, padded_width, out=None):
     out : ndarray, shape (E,), optional
         Where to write the result (a :func:`.gluing.cycle_buffer`'s front),
         of the dtype below.
+    block_size : int, optional
+        Edges per block (:func:`.blocks.blocks`; default its :data:`.blocks.BLOCK_SIZE`).
 
     Returns
     -------
@@ -63,7 +65,7 @@ def link_edges(code, cells, padded_width, out=None):
             f"out must be {dtype.__name__} of shape ({code.size},), got {out.dtype} {out.shape}"
         )
     successor = out
-    for block in blocks(code.size):
+    for block in blocks(code.size, block_size):
         neighbour, entry = cells_and_entries(code, block)  # the cell ...
         neighbour += to_step.take(entry)  # ... across the end side
         successor[block] = rank_of(neighbour)

@@ -151,6 +151,7 @@ def place_vertices_in_frame(
     origin=(0, 0),
     image_shape=None,
     cut_sides=None,
+    block_size=None,
 ) -> PlacedVertices:
     """Step 4 for an image that may be a tile of a larger one.
 
@@ -169,6 +170,8 @@ def place_vertices_in_frame(
     cut_sides : (bool, bool, bool, bool), optional
         Which sides of the tile (top, bottom, left, right) are cuts through
         the larger image rather than its border.
+    block_size : int, optional
+        Vertices per block (see the notes; default :data:`.blocks.BLOCK_SIZE`).
 
     Returns
     -------
@@ -208,7 +211,7 @@ def place_vertices_in_frame(
     row0, col0 = origin
     tile = _Tile(width, height, row0, col0, cut_sides, vertex_tables(width))
     with np.errstate(**QUIET):  # type: ignore[arg-type]  # the NaN and inf edge_fraction handles
-        for block in blocks(n_vertices):
+        for block in blocks(n_vertices, block_size):
             edges = order[block].astype(np.intp)  # NumPy's take converts other indices slowly
             t, row, col, entry = _crossing_fractions(
                 code.take(edges), flat_values, invalid, iso, interpolate, tile, placed, block
