@@ -327,15 +327,18 @@ def _tile_pieces(values, invalid, tile, iso, rule, interpolate, pad, keep_flat=F
     return Pieces(*inner_rings, *fragments)
 
 
-#: Edges per block in a tile's linking and vertex placement: the in-memory
-#: kernel's :data:`._kernel.blocks.BLOCK_SIZE` is tuned for the cache, but a
-#: tile runs on a thread beside others, and every NumPy call on a long array
-#: lets the GIL go and waits to take it back.  Fewer, longer calls wait less
-#: often: with two threads on a 4096 x 4096 field in 1024 x 1024 tiles
-#: (about 240,000 edges each, so one block), the tile tasks took 5-12% less
-#: wall time than with the kernel's blocks, and the same time on one thread.
-#: The cap bounds a tile's temporaries (tens of MB) whatever its edges.
-TILE_BLOCK_SIZE = 1 << 20
+#: Edges per block in a tile's linking and vertex placement: twice the
+#: in-memory kernel's :data:`._kernel.blocks.BLOCK_SIZE`.  A tile runs on a
+#: thread beside others, and every NumPy call on a long array lets the GIL
+#: go and waits to take it back, so fewer calls wait less often; much longer
+#: blocks leave the cache.  On one 1024 x 1024 tile of a smoothed-noise
+#: field (240,000 edges), vertex placement alone took 12.3, 12.0, 15.7 and
+#: 25.9 ms (medians of 60) in blocks of 2**15, 2**16, 2**17 and 2**20 edges;
+#: the whole 4096 x 4096 field on two dask threads gave 1.46, 1.59 and 1.49
+#: times the in-memory call's speed with 2**15, 2**16 and 2**20 (medians of
+#: 25 interleaved runs; the in-memory call itself ran as fast in blocks of
+#: 2**15 as of 2**16).
+TILE_BLOCK_SIZE = 1 << 16
 
 
 def _kernel_rings(values, invalid, iso, rule):

@@ -184,7 +184,7 @@ def test_fragments_copied_as_slices_or_gathered(smooth_field, monkeypatch, slice
         assert_same_result(*contour_both(image, chunks, iso, pad=pad))
 
 
-@pytest.mark.parametrize("block_size", [1, 7, 1 << 20])
+@pytest.mark.parametrize("block_size", [1, 7, 1 << 16])
 def test_tiles_in_any_block_size_match_in_memory(smooth_field, monkeypatch, block_size):
     """The tiles' blocks of edges (linking, vertex placement) change no bit,
     down to blocks of one edge, with NaN and saddles in the tiles."""
