@@ -323,7 +323,7 @@ def _tile_pieces(values, invalid, tile, iso, rule, interpolate, pad, keep_flat=F
     inner_rings = _inner_rings(
         vertices, lengths, touched, in_touched, on_centre, code, order, border, tile, keep_flat
     )
-    fragments = _fragments(vertices, in_touched, on_centre, rings, internal, border, tile)
+    fragments = _fragments(vertices, on_centre, rings, internal, border, tile)
     return Pieces(*inner_rings, *fragments)
 
 
@@ -435,16 +435,11 @@ def _expanded_runs(heads, descending, sizes) -> np.ndarray:
     return np.cumsum(steps, out=steps)
 
 
-def _fragments(vertices, in_touched, on_centre, rings, internal, border, tile):
+def _fragments(vertices, on_centre, rings, internal, border, tile):
     """The open fragments of the rings cut at the tile's internal sides:
     the fragment fields of :class:`Pieces`."""
     code, order, offsets = rings
-    taken = np.flatnonzero(in_touched)  # the touched rings' vertices
-    taken_lengths = np.diff(np.searchsorted(taken, offsets))
-    taken_offsets = np.zeros(np.count_nonzero(taken_lengths) + 1, dtype=np.int64)
-    np.cumsum(taken_lengths[taken_lengths > 0], out=taken_offsets[1:])
-    index, fragment_offsets, _ = split_at_border(taken_offsets, internal[taken])
-    original = taken[index]  # each fragment vertex's ring position
+    original, fragment_offsets = _fragment_positions(offsets, np.flatnonzero(internal))
     fragment_on_centre = on_centre[original]
     centre_codes = code.take(order[original[fragment_on_centre]])
     starts, stops = original[fragment_offsets[:-1]], original[fragment_offsets[1:] - 1]
@@ -457,6 +452,62 @@ def _fragments(vertices, in_touched, on_centre, rings, internal, border, tile):
         _edge_keys(code.take(order[starts]), tile),
         _edge_keys(code.take(order[stops]), tile),
     )
+
+
+def _fragment_positions(offsets, cut):
+    """The pieces left of rings when the vertices at positions `cut` are removed.
+
+    Parameters
+    ----------
+    offsets : ndarray of int64, shape (R + 1,)
+        Ring boundaries of vertices stored ring after ring.
+    cut : ndarray of int, shape (C,)
+        The removed vertices' positions, sorted (rings without one are
+        left out).
+
+    Returns
+    -------
+    positions : ndarray of int64
+        Ring positions of the pieces' vertices, piece after piece.
+    piece_offsets : ndarray of int64
+        Piece boundaries in `positions`.
+
+    Notes
+    -----
+    The pieces of :func:`._kernel.border.split_at_border` with every cut
+    ring, in its order: a ring's pieces start after its first cut, and the
+    piece after its last cut runs over the ring's end into its start.  The
+    work is per cut and per kept vertex: each piece is one range of
+    positions, or two where it runs over the end (a test holds the two
+    functions equal).
+
+    Examples
+    --------
+    >>> positions, pieces = _fragment_positions(np.array([0, 6, 9]), np.array([1, 3, 7]))
+    >>> positions.tolist(), pieces.tolist()
+    ([2, 4, 5, 0, 8, 6], [0, 1, 4, 6])
+    """
+    ring = np.searchsorted(offsets, cut, side="right") - 1
+    last = np.ones(cut.size, dtype=bool)  # the ring's last cut
+    last[:-1] = ring[1:] != ring[:-1]
+    first = np.roll(last, 1)  # the ring's first cut
+    ring_start = offsets.take(ring[last])
+    # Each piece runs from after its cut up to the next cut of the ring; after
+    # the ring's last cut, that is the first cut one ring length on.
+    following = np.roll(cut, -1).astype(np.int64)
+    following[last] = cut[first] + (offsets.take(ring[last] + 1) - ring_start)
+    length = following - (cut + 1)
+    # The piece after the last cut: from there to the ring's end, then
+    # from the ring's start to its first cut.
+    head_start = np.zeros(cut.size, dtype=np.int64)
+    head_start[last] = ring_start
+    head_length = np.zeros(cut.size, dtype=np.int64)
+    head_length[last] = cut[first] - ring_start
+    starts = np.column_stack([cut + 1, head_start]).reshape(-1)
+    lengths = np.column_stack([length - head_length, head_length]).reshape(-1)
+    piece_offsets = np.zeros(np.count_nonzero(length) + 1, dtype=np.int64)
+    np.cumsum(length[length > 0], out=piece_offsets[1:])
+    return ranges(starts, lengths), piece_offsets
 
 
 def _inner_rings(

@@ -22,12 +22,14 @@ from hypothesis import strategies as st
 from marching_squares import SaddleRule, marching_squares
 from marching_squares import _chunked as chunked_engine
 from marching_squares._chunked import (
+    _fragment_positions,
     _glue_runs,
     _split_chunks,
     _tiles,
     contour_chunked,
     contour_chunked_levels,
 )
+from marching_squares._kernel.border import split_at_border
 from marching_squares._kernel.gluing import glue_cycles
 
 da = pytest.importorskip("dask.array")
@@ -420,6 +422,26 @@ def test_glue_runs_finds_every_cycle(problem):
     for start, stop in zip(offsets[:-1], offsets[1:], strict=True):
         ring = order[start:stop]
         assert np.array_equal(successor[ring], np.roll(ring, -1))
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.lists(st.booleans(), min_size=1, max_size=8), min_size=1, max_size=6))
+def test_fragment_positions_cut_rings_as_split_at_border(rings):
+    """Rings cut at their flagged vertices: the open pieces, in the same
+    order, that the kernel's border step gives (flags at the ends, side by
+    side, everywhere, once; rings with no flag give no piece)."""
+    offsets = np.cumsum([0] + [len(ring) for ring in rings])
+    flagged = np.concatenate([np.array(ring) for ring in rings])
+    index, chain_offsets, closed = split_at_border(offsets, flagged)
+    open_chains = [
+        index[start:stop]
+        for start, stop, whole in zip(chain_offsets[:-1], chain_offsets[1:], closed, strict=True)
+        if not whole
+    ]
+    positions, piece_offsets = _fragment_positions(offsets, np.flatnonzero(flagged))
+    pieces = np.split(positions, piece_offsets[1:-1]) if positions.size else []
+    assert piece_offsets[0] == 0 and piece_offsets[-1] == positions.size
+    assert [piece.tolist() for piece in pieces] == [chain.tolist() for chain in open_chains]
 
 
 def test_large_chunks_are_split_into_nearly_equal_parts():
