@@ -165,14 +165,16 @@ def _map_tiles(array, function, *arguments) -> list:
     """``function(values, invalid, tile, *arguments)`` for every tile, computed by dask.
 
     Returns the results in the order of :func:`_tiles`.  The graph has one
-    task per tile, which takes its chunk whole and, from the chunks below
-    and to the right, only the first row, column or pixel: small slicing
-    tasks cut those where the chunks are (on a ``dask.distributed`` worker
-    that holds the chunk, a few bytes travel, not the chunk).  The tile task
-    copies its pieces into one contiguous array, which the kernel's first
-    pass then finds in the cache; a chunk of the last row and column of
-    chunks is its own tile, with no copy.  A chunk is released once its own
-    tile and its neighbours' slices are made.
+    task per tile, which takes its chunk and, from the chunks below and to
+    the right, the first row, column or pixel (:func:`_run_tile`).  On a
+    scheduler of this process (dask's threads, or synchronous) the tile
+    task takes those chunks whole and slices them itself, for nothing: a
+    slice is a view, which holds its chunk as long as a separate slice
+    would.  On any other (``dask.distributed``, processes) small slicing
+    tasks cut the pieces where the chunks are, so that a few bytes travel,
+    not the chunks.  The tile task copies its pieces into one contiguous
+    array, which the kernel's first pass then finds in the cache; a chunk
+    of the last row and column of chunks is its own tile, with no copy.
     """
     tiles = _tiles(array.chunks)
     if not tiles:  # an image under two pixels high or wide has no cell
@@ -184,25 +186,29 @@ def _map_tiles(array, function, *arguments) -> list:
     token = dask.base.tokenize(array, function, arguments)
     name, edge = f"{TILE_TASK}-{token}", f"{TILE_TASK}-edge-{token}"
     n_rows, n_cols = array.numblocks
-    first = slice(0, 1)
     graph: dict = {}
+    in_process = _runs_in_process(Delayed)
 
     def neighbour(i, j, rows, cols):
-        """The key of a slice of chunk (i, j), None beyond the last chunk."""
+        """The key of chunk (i, j), or of the slice of it that a tile needs;
+        None beyond the last chunk."""
         if i >= n_rows or j >= n_cols:
             return None
-        key = (edge, i, j, rows is first, cols is first)
+        if in_process:
+            return (array.name, i, j)
+        key = (edge, i, j, rows is _FIRST, cols is _FIRST)
         graph[key] = (operator.getitem, (array.name, i, j), (rows, cols))
         return key
 
     everything = slice(None)
     keys = []
     for i, j, tile in tiles:
-        right = neighbour(i, j + 1, everything, first)
-        below = neighbour(i + 1, j, first, everything)
-        corner = neighbour(i + 1, j + 1, first, first)
+        right = neighbour(i, j + 1, everything, _FIRST)
+        below = neighbour(i + 1, j, _FIRST, everything)
+        corner = neighbour(i + 1, j + 1, _FIRST, _FIRST)
         pieces = ((array.name, i, j), right, below, corner)
-        graph[(name, i, j)] = (_run_tile, function, tile, arguments, *pieces)
+        # The tile as a plain tuple: dask rewrites named tuples in a task's arguments.
+        graph[(name, i, j)] = (_run_tile, function, tuple(tile), arguments, *pieces)
         keys.append((name, i, j))
     graph[name] = (list, keys)  # one collection to compute: the results in tile order
     layers = HighLevelGraph.from_collections(name, graph, dependencies=[array])
@@ -210,10 +216,34 @@ def _map_tiles(array, function, *arguments) -> list:
     return results
 
 
+#: The first row or column of a chunk: what a tile takes of its neighbours.
+_FIRST = slice(0, 1)
+
+
+def _runs_in_process(collection_type) -> bool:
+    """Whether dask computes a collection of this type in this process, on its
+    threaded or synchronous scheduler (not ``dask.distributed``, processes or
+    an executor, whose tasks may run elsewhere)."""
+    from dask import local, threaded
+    from dask.base import get_scheduler
+
+    return get_scheduler(cls=collection_type) in (threaded.get, local.get_sync)
+
+
 def _run_tile(function, tile, arguments, chunk, right, below, corner):
-    """One task of :func:`_map_tiles`: `function` on the tile made of the pieces."""
+    """One task of :func:`_map_tiles`: `function` on the tile made of the pieces.
+
+    `right`, `below` and `corner` are the neighbouring chunks or just their
+    first column, row and pixel (either way, that is what is taken).
+    """
+    if right is not None:
+        right = right[:, _FIRST]
+    if below is not None:
+        below = below[_FIRST, :]
+    if corner is not None:
+        corner = corner[_FIRST, _FIRST]
     values, invalid = as_image(_tile_pixels(chunk, right, below, corner))
-    return function(values, invalid, tile, *arguments)
+    return function(values, invalid, Tile(*tile), *arguments)
 
 
 def _tile_pixels(chunk, right, below, corner):

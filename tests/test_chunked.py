@@ -271,21 +271,55 @@ def _unknown_2d():
 # -- memory, pickling, the scheduler ---------------------------------------------
 
 
-def test_no_task_holds_more_than_a_tile(smooth_field):
-    """Every array any task produces is at most one tile (a chunk plus one row and column)."""
+@pytest.mark.parametrize("in_process", [True, False])
+def test_no_task_holds_more_than_a_tile(smooth_field, monkeypatch, in_process):
+    """Every array any task produces is at most one tile (a chunk plus one
+    row and column), whether the tiles take their neighbours' chunks whole
+    (dask's threads) or slicing tasks cut the pieces (any other scheduler)."""
     from dask.callbacks import Callback
 
-    largest = []
+    monkeypatch.setattr(chunked_engine, "_runs_in_process", lambda _: in_process)
+    largest, slices = [], []
 
     class Sizes(Callback):
         def _posttask(self, key, result, dsk, state, worker_id):
             if isinstance(result, np.ndarray):
                 largest.append(result.size)
+            if str(key[0]).startswith(f"{chunked_engine.TILE_TASK}-edge-"):
+                slices.append(result.shape)
 
-    image = da.from_array(smooth_field((60, 60), seed=2), chunks=10)
+    image = da.from_array(smooth_field((60, 60), seed=2), chunks=10) * 1.0  # chunks made by tasks
     with Sizes():
         contour_chunked(image, 0.0, interpolate=True, pad=True, saddle=SaddleRule.MEAN)
     assert largest and max(largest) <= 11 * 11
+    if in_process:
+        assert not slices
+    else:  # the first column, row and pixel of each chunk a tile needs
+        assert sorted(set(slices)) == [(1, 1), (1, 10), (10, 1)]
+        assert len(slices) == 5 * 6 + 6 * 5 + 5 * 5
+
+
+@pytest.mark.parametrize("in_process", [True, False])
+def test_tiles_from_slices_or_whole_chunks_match_in_memory(smooth_field, monkeypatch, in_process):
+    """Both ways of giving a tile its neighbours' pixels give the in-memory
+    rings, masked chunks and chunks of one row or column included."""
+    monkeypatch.setattr(chunked_engine, "_runs_in_process", lambda _: in_process)
+    image = smooth_field((19, 23), seed=8)
+    for chunks in [(5, 6), (1, 23), (19, 1), (7, 4)]:
+        assert_same_result(*contour_both(image, chunks, 0.1, pad=False))
+    mask = np.zeros(image.shape, dtype=bool)
+    mask[4:9, 6:8] = True
+    masked = da.ma.masked_array(da.from_array(image, chunks=(6, 5)), mask=mask)
+    got = contour_chunked(masked, 0.1, interpolate=True, pad=True, saddle=SaddleRule.MEAN)
+    assert_same_result(marching_squares(np.ma.masked_array(image, mask=mask), 0.1), got)
+
+
+def test_runs_in_process_names_the_local_schedulers():
+    from dask.delayed import Delayed
+
+    for scheduler, expected in [("threads", True), ("sync", True), ("processes", False)]:
+        with dask.config.set(scheduler=scheduler):
+            assert chunked_engine._runs_in_process(Delayed) is expected
 
 
 def test_result_pickles_and_keeps_every_field(smooth_field):
