@@ -60,7 +60,7 @@ from ._kernel.linking import link_edges
 from ._kernel.pixels import VertexPixels
 from ._kernel.vertices import edge_pixels, place_vertices_in_frame, vertex_tables
 from ._optional import import_optional
-from ._rings import ranges
+from ._rings import ranges, ring_of_vertex, running_sum
 from ._validation import as_image
 from .contours import Contours
 
@@ -349,7 +349,7 @@ def _tile_pieces(values, invalid, tile, iso, rule, interpolate, pad, keep_flat=F
         return Pieces(*rings, *_no_pieces()[RING_FIELDS:])
     on_centre = np.zeros(len(vertices), dtype=bool)
     on_centre[centre_at] = True
-    in_touched = np.repeat(touched, lengths)
+    in_touched = touched.take(ring_of_vertex(offsets))
     inner_rings = _inner_rings(
         vertices, lengths, touched, in_touched, on_centre, code, order, border, tile, keep_flat
     )
@@ -410,9 +410,8 @@ def _glue_runs(successor, seeds):
     once[1:] = seed_runs[1:] != seed_runs[:-1]  # seeds are sorted, so are their runs
     run_order, run_offsets = glue_cycles(run_of.take(successor.take(tails)), seed_runs[once])
     run_order = run_order.astype(np.intp)  # NumPy's take converts other indices slowly
-    sizes = lengths.take(run_order)
-    order = _expanded_runs(heads.take(run_order), descending.take(run_order), sizes)
-    ends = np.cumsum(sizes)
+    sizes = lengths.take(run_order).astype(np.int64)
+    order, ends = _expanded_runs(heads.take(run_order), descending.take(run_order), sizes)
     offsets = np.zeros(run_offsets.size, dtype=np.int64)
     offsets[1:] = ends[run_offsets[1:] - 1]
     return order, offsets
@@ -434,7 +433,7 @@ def _runs(successor):
     new_run = np.empty(n, dtype=bool)
     new_run[0] = True
     np.logical_not(joined, out=new_run[1:])
-    run_of = np.cumsum(new_run, dtype=np.int32)
+    run_of = running_sum(new_run.astype(np.int32))
     run_of -= 1
     firsts = np.flatnonzero(new_run).astype(successor.dtype)
     lengths = np.diff(firsts, append=successor.dtype.type(n))
@@ -448,21 +447,23 @@ def _runs(successor):
     return run_of, heads, tails, descending, lengths
 
 
-def _expanded_runs(heads, descending, sizes) -> np.ndarray:
-    """The edges of runs one after another: ``head, head +- 1, ...`` for each run.
+def _expanded_runs(heads, descending, sizes):
+    """The edges of runs one after another: ``head, head +- 1, ...`` for each
+    run, and where each run ends (int64 `sizes`).
 
     A running sum of steps (+1 or -1 within a run, the jump to the next
     run's head at its start), as :func:`._rings.ranges` does.
     """
     step = np.where(descending, -1, 1)
-    starts = np.cumsum(sizes) - sizes
-    steps = np.zeros(int(sizes.sum()), dtype=np.int64)
+    ends = running_sum(sizes)
+    starts = ends - sizes
+    steps = np.zeros(int(ends[-1]), dtype=np.int64)
     steps[starts[1:]] = step[1:] - step[:-1]
     steps[0] = step[0]
-    np.cumsum(steps, out=steps)  # the step within each run
+    steps = running_sum(steps)  # the step within each run
     steps[starts[1:]] = heads[1:] - (heads[:-1] + step[:-1] * (sizes[:-1] - 1))
     steps[0] = heads[0]
-    return np.cumsum(steps, out=steps)
+    return running_sum(steps), ends
 
 
 def _fragments(vertices, on_centre, rings, internal, border, tile):

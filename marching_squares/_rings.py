@@ -14,6 +14,7 @@ import numpy as np
 from ._exact import EPS, UNDERFLOW, rational_twice_area
 
 __all__ = [
+    "running_sum",
     "ranges",
     "successors",
     "ring_of_vertex",
@@ -26,6 +27,21 @@ __all__ = [
     "at_inside_pixel",
     "require_closed",
 ]
+
+
+def running_sum(values: np.ndarray) -> np.ndarray:
+    """The running sum of an integer array, in a new array of its dtype.
+
+    Written so that NumPy lets the GIL go while it sums: NumPy 2 holds the
+    GIL through a cumulative sum written over its own input, or one that
+    casts (int32 or bool summed in int64), like a Python loop, and releases
+    it otherwise.  Other threads (dask's, contouring other tiles) then run
+    meanwhile.
+
+    >>> running_sum(np.array([1, 2, 3], dtype=np.int32))
+    array([1, 3, 6], dtype=int32)
+    """
+    return np.cumsum(values, dtype=values.dtype)
 
 
 def ranges(starts, lengths) -> np.ndarray:
@@ -46,7 +62,7 @@ def ranges(starts, lengths) -> np.ndarray:
         firsts = np.cumsum(lengths[:-1])
         steps[firsts] = starts[1:] - (starts[:-1] + lengths[:-1] - 1)
         steps[0] = starts[0]
-    return np.cumsum(steps, out=steps)
+    return running_sum(steps)
 
 
 def successors(offsets) -> np.ndarray:
@@ -107,8 +123,11 @@ def ring_of_vertex(offsets) -> np.ndarray:
     >>> ring_of_vertex([0, 3, 5]).tolist()
     [0, 0, 0, 1, 1]
     """
-    lengths = np.diff(np.asarray(offsets, dtype=np.int64))
-    return np.repeat(np.arange(lengths.size, dtype=np.int64), lengths)  # type: ignore[arg-type]
+    offsets = np.asarray(offsets, dtype=np.int64)
+    n = int(offsets[-1]) if offsets.size else 0
+    # One step up at each ring's first vertex (several where rings are
+    # empty): the running sum of the steps (``np.repeat`` holds the GIL).
+    return running_sum(np.bincount(offsets[1:-1], minlength=n + 1)[:n].astype(np.int64))
 
 
 def signed_areas(vertices, offsets) -> np.ndarray:
