@@ -127,7 +127,8 @@ def ring_of_vertex(offsets) -> np.ndarray:
     n = int(offsets[-1]) if offsets.size else 0
     # One step up at each ring's first vertex (several where rings are
     # empty): the running sum of the steps (``np.repeat`` holds the GIL).
-    return running_sum(np.bincount(offsets[1:-1], minlength=n + 1)[:n].astype(np.int64))
+    steps = np.bincount(offsets[1:-1], minlength=n + 1)[:n]
+    return running_sum(steps.astype(np.int64, copy=False))
 
 
 def signed_areas(vertices, offsets) -> np.ndarray:
