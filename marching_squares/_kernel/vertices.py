@@ -218,9 +218,13 @@ def place_vertices_in_frame(
             )
             x, y = placed.vertices[block, 0], placed.vertices[block, 1]
             np.multiply(t, tile.tables["in_dcol"].take(entry), out=x)
-            x += col if tile.col0 == 0 else col + tile.col0
+            if tile.col0:
+                col += tile.col0  # in the integers, exactly: the global column
+            x += col
             np.multiply(t, tile.tables["in_drow"].take(entry), out=y)
-            y += row if tile.row0 == 0 else row + tile.row0
+            if tile.row0:
+                row += tile.row0
+            y += row
             near_pixel_centre(t, tolerance, out=placed.near_centre[block])
     return placed
 
@@ -249,18 +253,26 @@ def _crossing_fractions(code, flat_values, invalid, iso, interpolate, tile, plac
     value_in = flat_values.take(flat_in).astype(np.float64, copy=False)
     value_out = flat_values.take(flat_out).astype(np.float64, copy=False)
     if padding.any():
-        value_out[padding] = np.nan  # padding: the vertex goes on the valid pixel
+        # Padding vertices are few (those where rings meet the tile's
+        # sides), so what only they need is computed at their positions.
+        at = np.flatnonzero(padding)
+        value_out[at] = np.nan  # padding: the vertex goes on the valid pixel
         if placed.on_cut is not None:
-            top, bottom, left, right = tile.cut_sides
-            placed.on_cut[block] = padding & (
-                ((row < 0) & top)
-                | ((row >= tile.height) & bottom)
-                | ((col < 0) & left)
-                | ((col >= tile.width) & right)
-            )
+            placed.on_cut[block][at] = _beyond_cut_side(row.take(at), col.take(at), tile)
     if invalid is not None:
         value_out[invalid.reshape(-1)[flat_out]] = np.nan
     return edge_fraction(value_out, value_in, iso, interpolate), row, col, entry
+
+
+def _beyond_cut_side(row, col, tile) -> np.ndarray:
+    """Whether each padding pixel (row, col) lies beyond one of the tile's cut sides."""
+    top, bottom, left, right = tile.cut_sides
+    return (
+        ((row < 0) & top)
+        | ((row >= tile.height) & bottom)
+        | ((col < 0) & left)
+        | ((col >= tile.width) & right)
+    )
 
 
 @functools.lru_cache(maxsize=16)
