@@ -38,6 +38,7 @@ when one is active.
 
 from __future__ import annotations
 
+import functools
 import operator
 import sys
 from typing import NamedTuple
@@ -401,16 +402,35 @@ def _glue_runs(successor, seeds):
     the runs are expanded again.  Each ring starts at the first edge of a
     run that holds a seed; the chunked result leaves ring order and start
     free.
+
+    `seeds` (sorted) must hold the smallest edge of every ring, as the
+    kernel's :func:`._kernel.gluing.ring_seeds` do: a ring's smallest edge
+    is the slot-0 edge of its first cell in row-major order, the top row's
+    leftmost, which is a seed.  So a seed run whose ring has a smaller edge
+    just before or after it, or in it, cannot start a ring that no other
+    seed starts, and is left out (four seed runs in five on a tile of
+    smoothed noise), which keeps the traversal's spine short.
     """
     if successor.size < 2:
         return glue_cycles(successor, seeds)
     run_of, heads, tails, descending, lengths = _runs(successor)
+    run_successor = run_of.take(successor.take(tails))
     seed_runs = run_of.take(seeds)
     once = np.ones(seed_runs.size, dtype=bool)
     once[1:] = seed_runs[1:] != seed_runs[:-1]  # seeds are sorted, so are their runs
-    run_order, run_offsets = glue_cycles(run_of.take(successor.take(tails)), seed_runs[once])
+    seed_runs, first_seeds = seed_runs[once].astype(np.intp), seeds[once]
+    run_predecessor = np.empty(run_successor.size, dtype=np.intp)
+    run_predecessor[run_successor.astype(np.intp)] = np.arange(run_successor.size)
+    neighbours = (  # edges of the ring: the run's lowest, the edges after and before it
+        np.minimum(heads.take(seed_runs), tails.take(seed_runs)),
+        successor.take(tails.take(seed_runs).astype(np.intp)),
+        tails.take(run_predecessor.take(seed_runs)),
+    )
+    lowest = functools.reduce(np.minimum, neighbours)
+    starts = seed_runs[lowest >= first_seeds]
+    run_order, run_offsets = glue_cycles(run_successor, starts)
     run_order = run_order.astype(np.intp)  # NumPy's take converts other indices slowly
-    sizes = lengths.take(run_order).astype(np.int64)
+    sizes = lengths.take(run_order).astype(np.intp)
     order, ends = _expanded_runs(heads.take(run_order), descending.take(run_order), sizes)
     offsets = np.zeros(run_offsets.size, dtype=np.int64)
     offsets[1:] = ends[run_offsets[1:] - 1]
@@ -435,12 +455,13 @@ def _runs(successor):
     np.logical_not(joined, out=new_run[1:])
     run_of = running_sum(new_run.astype(np.int32))
     run_of -= 1
-    firsts = np.flatnonzero(new_run).astype(successor.dtype)
-    lengths = np.diff(firsts, append=successor.dtype.type(n))
+    firsts = np.flatnonzero(new_run)
+    lengths = np.diff(firsts, append=n).astype(successor.dtype)
     last = lengths - 1
     # A run walks down when its first edge is followed by the one below it
     # (a run of one edge walks up; its first edge may be the last of all).
     descending = backward.take(np.minimum(firsts, n - 2)) & (last > 0)
+    firsts = firsts.astype(successor.dtype)
     downward = last * descending
     heads = firsts + downward
     tails = firsts + (last - downward)
@@ -449,19 +470,24 @@ def _runs(successor):
 
 def _expanded_runs(heads, descending, sizes):
     """The edges of runs one after another: ``head, head +- 1, ...`` for each
-    run, and where each run ends (int64 `sizes`).
+    run, and where each run ends (`sizes` of dtype intp).
 
     A running sum of steps (+1 or -1 within a run, the jump to the next
-    run's head at its start), as :func:`._rings.ranges` does.
+    run's head at its start), as :func:`._rings.ranges` does, in the dtype
+    of `heads`.
     """
-    step = np.where(descending, -1, 1)
+    step = descending.astype(heads.dtype)
+    step *= -2
+    step += 1  # +1 up, -1 down
     ends = running_sum(sizes)
-    starts = ends - sizes
-    steps = np.zeros(int(ends[-1]), dtype=np.int64)
-    steps[starts[1:]] = step[1:] - step[:-1]
+    starts = ends[:-1]  # of every run but the first
+    steps = np.zeros(int(ends[-1]), dtype=heads.dtype)
+    steps[starts] = np.diff(step)
     steps[0] = step[0]
     steps = running_sum(steps)  # the step within each run
-    steps[starts[1:]] = heads[1:] - (heads[:-1] + step[:-1] * (sizes[:-1] - 1))
+    last = step[:-1] * (sizes[:-1] - 1).astype(heads.dtype)
+    last += heads[:-1]  # the last edge of every run but the last
+    steps[starts] = heads[1:] - last
     steps[0] = heads[0]
     return running_sum(steps), ends
 

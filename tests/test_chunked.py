@@ -430,22 +430,25 @@ def test_empty_chunks_are_skipped(smooth_field):
 @st.composite
 def permutations_with_runs(draw):
     """A permutation whose cycles each take a block of consecutive numbers and walk
-    it up, down (runs, as the kernel's rings along rows of cells) or shuffled."""
+    it up, down (runs, as the kernel's rings along rows of cells) or shuffled,
+    and sorted seeds: each cycle's smallest number (as the kernel's seeds
+    hold every ring's smallest edge) and any others."""
     sizes = draw(st.lists(st.integers(1, 9), min_size=1, max_size=12))
     blocks = np.split(np.arange(sum(sizes)), np.cumsum(sizes)[:-1])
     successor = np.empty(sum(sizes), dtype=np.int32)
-    seeds = []
+    seeds = set()
     for block in blocks:
         how = draw(st.sampled_from(["up", "down", "shuffled"]))
         walk = {"up": block, "down": block[::-1]}.get(how)
         if walk is None:
             walk = np.array(draw(st.permutations(block.tolist())))
         successor[walk] = np.roll(walk, -1)
-        seeds.append(int(walk[draw(st.integers(0, len(walk) - 1))]))
-    return successor, np.array(sorted(seeds))
+        seeds.add(int(block[0]))
+        seeds.update(draw(st.sets(st.sampled_from(block.tolist()), max_size=len(block))))
+    return successor, np.array(sorted(seeds), dtype=np.int32)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=100, deadline=None)
 @given(permutations_with_runs())
 def test_glue_runs_finds_every_cycle(problem):
     successor, seeds = problem
@@ -456,6 +459,45 @@ def test_glue_runs_finds_every_cycle(problem):
     for start, stop in zip(offsets[:-1], offsets[1:], strict=True):
         ring = order[start:stop]
         assert np.array_equal(successor[ring], np.roll(ring, -1))
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.integers(0, 2**32 - 1),
+    st.sampled_from([1.0, 0.5]),
+    st.sampled_from(list(SaddleRule)),
+)
+def test_ring_seeds_hold_every_rings_smallest_edge(seed, iso, rule):
+    """What `_glue_runs` relies on to leave most seed runs out: on images with
+    saddles and values at iso, every ring's smallest edge is a seed."""
+    from marching_squares._kernel import _edge_codes
+    from marching_squares._kernel.cells import (
+        crossed_cases,
+        crossed_cells,
+        padded_inside,
+        saddle_joins,
+    )
+    from marching_squares._kernel.gluing import ring_seeds
+    from marching_squares._kernel.linking import link_edges
+
+    rng = np.random.default_rng(seed)
+    image = rng.integers(0, 3, size=tuple(rng.integers(2, 14, size=2))).astype(float)
+    height, width = image.shape
+    inside = padded_inside(image, iso)
+    cells = crossed_cells(inside)
+    if cells.size == 0:
+        return
+    cases = crossed_cases(inside, cells)
+    saddle_at, joined = saddle_joins(cases, cells, image.reshape(-1), None, iso, rule, width + 2)
+    code = _edge_codes(cells, cases, saddle_at, joined)
+    successor = link_edges(code, cells, width + 2)
+    seeds = ring_seeds(cases, code, saddle_at)
+    order, offsets = glue_cycles(successor, np.arange(successor.size))  # every edge a start
+    smallest = np.minimum.reduceat(order, offsets[:-1])
+    assert np.isin(smallest, seeds).all()
+    ordered, ring_offsets = _glue_runs(successor, seeds)
+    assert sorted(ordered.tolist()) == list(range(successor.size))
+    assert ring_offsets.size == offsets.size
 
 
 @settings(max_examples=200, deadline=None)
