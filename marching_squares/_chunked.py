@@ -61,7 +61,7 @@ from ._kernel.linking import link_edges
 from ._kernel.pixels import VertexPixels
 from ._kernel.vertices import edge_pixels, place_vertices_in_frame, vertex_tables
 from ._optional import import_optional
-from ._rings import ranges, ring_of_vertex, running_sum
+from ._rings import ranges, running_sum, vertices_of_rings
 from ._validation import as_image
 from .contours import Contours
 
@@ -350,7 +350,7 @@ def _tile_pieces(values, invalid, tile, iso, rule, interpolate, pad, keep_flat=F
         return Pieces(*rings, *_no_pieces()[RING_FIELDS:])
     on_centre = np.zeros(len(vertices), dtype=bool)
     on_centre[centre_at] = True
-    in_touched = touched.take(ring_of_vertex(offsets))
+    in_touched = vertices_of_rings(offsets, touched)
     inner_rings = _inner_rings(
         vertices, lengths, touched, in_touched, on_centre, code, order, border, tile, keep_flat
     )

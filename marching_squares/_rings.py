@@ -18,6 +18,7 @@ __all__ = [
     "ranges",
     "successors",
     "ring_of_vertex",
+    "vertices_of_rings",
     "signed_areas",
     "zero_area_rings",
     "zero_areas_and_lattice_keys",
@@ -105,6 +106,21 @@ def rings_taken(vertices, offsets, rings) -> tuple[np.ndarray, np.ndarray]:
     lengths = stops - starts
     picked = ranges(starts, lengths)
     return vertices.take(picked, axis=0), np.concatenate([[0], np.cumsum(lengths)]).astype(np.int64)
+
+
+def vertices_of_rings(offsets, rings) -> np.ndarray:
+    """Which vertices lie on the rings that the boolean mask `rings` marks.
+
+    ``rings[ring_of_vertex(offsets)]``, made without the int64 ring index
+    of every vertex: each ring's flag repeated over its vertices, one byte
+    copied per vertex.
+
+    Examples
+    --------
+    >>> vertices_of_rings(np.array([0, 2, 2, 3, 6]), np.array([True, True, False, True])).tolist()
+    [True, True, False, True, True, True]
+    """
+    return np.repeat(np.asarray(rings, dtype=bool), np.diff(np.asarray(offsets, dtype=np.int64)))
 
 
 def ring_of_vertex(offsets) -> np.ndarray:

@@ -67,6 +67,7 @@ from ._rings import (
     ring_of_vertex,
     rings_taken,
     signed_areas,
+    vertices_of_rings,
     zero_area_rings,
 )
 from .hierarchy import hierarchy_of, shape_index
@@ -545,7 +546,7 @@ def _without_repeats(coords, offsets, cyclic):
 def _select_rings(coords, offsets, keep):
     """The rings `keep` (a boolean mask) of flat rings."""
     lengths = np.diff(offsets)
-    points = _as_complex(coords)[keep[ring_of_vertex(offsets)]]
+    points = _as_complex(coords)[vertices_of_rings(offsets, keep)]
     return _as_pairs(points), np.concatenate([[0], np.cumsum(lengths[keep])]).astype(np.int64)
 
 

@@ -22,6 +22,7 @@ from marching_squares._rings import (
     ring_of_vertex,
     signed_areas,
     successors,
+    vertices_of_rings,
 )
 
 ring_lengths = st.lists(st.integers(min_value=1, max_value=7), min_size=0, max_size=8)
@@ -53,6 +54,16 @@ def test_ring_of_vertex_names_the_ring(lengths):
         k for k, (start, stop) in enumerate(ring_ranges(lengths)) for _ in range(start, stop)
     ]
     assert ring_of_vertex(offsets_of(lengths)).tolist() == expected
+
+
+@given(st.lists(st.integers(min_value=0, max_value=7), min_size=0, max_size=8), st.data())
+def test_vertices_of_rings_marks_the_vertices_of_marked_rings(lengths, data):
+    """Empty rings included: their mark must not leak onto the next ring."""
+    marks = data.draw(st.lists(st.booleans(), min_size=len(lengths), max_size=len(lengths)))
+    expected = [mark for length, mark in zip(lengths, marks, strict=True) for _ in range(length)]
+    got = vertices_of_rings(offsets_of(lengths), np.array(marks, dtype=bool))
+    assert got.dtype == bool
+    assert got.tolist() == expected
 
 
 @given(ring_lengths)
