@@ -431,7 +431,9 @@ def _glue_runs(successor, seeds):
     run_order, run_offsets = glue_cycles(run_successor, starts)
     run_order = run_order.astype(np.intp)  # NumPy's take converts other indices slowly
     sizes = lengths.take(run_order).astype(np.intp)
-    order, ends = _expanded_runs(heads.take(run_order), descending.take(run_order), sizes)
+    order, ends = _expanded_runs(
+        heads.take(run_order), tails.take(run_order), descending.take(run_order), sizes
+    )
     offsets = np.zeros(run_offsets.size, dtype=np.int64)
     offsets[1:] = ends[run_offsets[1:] - 1]
     return order, offsets
@@ -456,7 +458,9 @@ def _runs(successor):
     run_of = running_sum(new_run.astype(np.int32))
     run_of -= 1
     firsts = np.flatnonzero(new_run)
-    lengths = np.diff(firsts, append=n).astype(successor.dtype)
+    lengths = np.empty(firsts.size, dtype=successor.dtype)
+    np.subtract(firsts[1:], firsts[:-1], out=lengths[:-1], casting="unsafe")
+    lengths[-1] = n - firsts[-1]
     last = lengths - 1
     # A run walks down when its first edge is followed by the one below it
     # (a run of one edge walks up; its first edge may be the last of all).
@@ -468,13 +472,13 @@ def _runs(successor):
     return run_of, heads, tails, descending, lengths
 
 
-def _expanded_runs(heads, descending, sizes):
-    """The edges of runs one after another: ``head, head +- 1, ...`` for each
-    run, and where each run ends (`sizes` of dtype intp).
+def _expanded_runs(heads, tails, descending, sizes):
+    """The edges of runs one after another: ``head, head +- 1, ..., tail`` for
+    each run, and where each run ends (`sizes` of dtype intp).
 
-    A running sum of steps (+1 or -1 within a run, the jump to the next
-    run's head at its start), as :func:`._rings.ranges` does, in the dtype
-    of `heads`.
+    A running sum of steps (+1 or -1 within a run, the jump from one run's
+    tail to the next run's head at its start), as :func:`._rings.ranges`
+    does, in the dtype of `heads`.
     """
     step = descending.astype(heads.dtype)
     step *= -2
@@ -485,9 +489,7 @@ def _expanded_runs(heads, descending, sizes):
     steps[starts] = np.diff(step)
     steps[0] = step[0]
     steps = running_sum(steps)  # the step within each run
-    last = step[:-1] * (sizes[:-1] - 1).astype(heads.dtype)
-    last += heads[:-1]  # the last edge of every run but the last
-    steps[starts] = heads[1:] - last
+    steps[starts] = heads[1:] - tails[:-1]
     steps[0] = heads[0]
     return running_sum(steps), ends
 
