@@ -120,7 +120,8 @@ def vertices_of_rings(offsets, rings) -> np.ndarray:
     >>> vertices_of_rings(np.array([0, 2, 2, 3, 6]), np.array([True, True, False, True])).tolist()
     [True, True, False, True, True, True]
     """
-    return np.repeat(np.asarray(rings, dtype=bool), np.diff(np.asarray(offsets, dtype=np.int64)))
+    offsets = np.asarray(offsets, dtype=np.int64)
+    return np.repeat(np.asarray(rings, dtype=bool), offsets[1:] - offsets[:-1])
 
 
 def ring_of_vertex(offsets) -> np.ndarray:
