@@ -18,6 +18,7 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from kernel_steps import kernel_edges
 
 from marching_squares import SaddleRule, marching_squares
 from marching_squares import _chunked as chunked_engine
@@ -370,32 +371,16 @@ def test_vertex_placement_mirrors_the_kernel(smooth_field):
     """The engine's copy of the kernel's vertex placement, on a tile that is
     the whole image, gives the kernel's vertices and centre flags exactly."""
     from marching_squares._chunked import Tile, _place_vertices
-    from marching_squares._kernel import _edge_codes
-    from marching_squares._kernel.cells import (
-        crossed_cases,
-        crossed_cells,
-        padded_inside,
-        saddle_joins,
-    )
-    from marching_squares._kernel.gluing import glue_cycles, ring_seeds
-    from marching_squares._kernel.linking import link_edges
     from marching_squares._kernel.vertices import place_vertices
 
     image = smooth_field((30, 41), seed=7)
     image[3, 4] = np.nan
     image[10, :5] = 0.0  # values at iso
     height, width = image.shape
+    edges = kernel_edges(image, 0.0)
+    code = edges.code
+    order, _ = glue_cycles(edges.successor, edges.seeds)
     for interpolate in (True, False):
-        inside = padded_inside(image, 0.0)
-        cells = crossed_cells(inside)
-        cases = crossed_cases(inside, cells)
-        rule = SaddleRule.MEAN
-        saddle_at, joined = saddle_joins(
-            cases, cells, image.reshape(-1), None, 0.0, rule, width + 2
-        )
-        code = _edge_codes(cells, cases, saddle_at, joined)
-        successor = link_edges(code, cells, width + 2)
-        order, _ = glue_cycles(successor, ring_seeds(cases, code, saddle_at))
         expected = place_vertices(
             code, order, image.reshape(-1), None, 0.0, interpolate, width, height
         )
@@ -470,28 +455,12 @@ def test_glue_runs_finds_every_cycle(problem):
 def test_ring_seeds_hold_every_rings_smallest_edge(seed, iso, rule):
     """What `_glue_runs` relies on to leave most seed runs out: on images with
     saddles and values at iso, every ring's smallest edge is a seed."""
-    from marching_squares._kernel import _edge_codes
-    from marching_squares._kernel.cells import (
-        crossed_cases,
-        crossed_cells,
-        padded_inside,
-        saddle_joins,
-    )
-    from marching_squares._kernel.gluing import ring_seeds
-    from marching_squares._kernel.linking import link_edges
-
     rng = np.random.default_rng(seed)
     image = rng.integers(0, 3, size=tuple(rng.integers(2, 14, size=2))).astype(float)
-    height, width = image.shape
-    inside = padded_inside(image, iso)
-    cells = crossed_cells(inside)
-    if cells.size == 0:
+    edges = kernel_edges(image, iso, rule)
+    if edges is None:
         return
-    cases = crossed_cases(inside, cells)
-    saddle_at, joined = saddle_joins(cases, cells, image.reshape(-1), None, iso, rule, width + 2)
-    code = _edge_codes(cells, cases, saddle_at, joined)
-    successor = link_edges(code, cells, width + 2)
-    seeds = ring_seeds(cases, code, saddle_at)
+    successor, seeds = edges.successor, edges.seeds
     order, offsets = glue_cycles(successor, np.arange(successor.size))  # every edge a start
     smallest = np.minimum.reduceat(order, offsets[:-1])
     assert np.isin(smallest, seeds).all()

@@ -16,11 +16,12 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from kernel_steps import kernel_edges
 
 import marching_squares._kernel as kernel
 import marching_squares._kernel.blocks as kernel_blocks
 import marching_squares.hierarchy as hierarchy
-from marching_squares import SaddleRule, bands, marching_squares
+from marching_squares import bands, marching_squares
 from marching_squares._kernel import gluing, linking
 from marching_squares._kernel.edge_codes import ENTRY_BITS, SplitCodes, cells_and_entries
 
@@ -72,20 +73,13 @@ def test_kernel_with_int64_codes_gives_the_same_rings(seed, saddle, pad):
 @pytest.mark.parametrize("seed", range(3))
 def test_linking_into_the_traversal_buffer_equals_the_plain_call(seed):
     image = np.random.default_rng(seed).random((40, 50))
-    inside = kernel.padded_inside(image, 0.5)
-    cells = kernel.crossed_cells(inside)
-    cases = kernel.crossed_cases(inside, cells)
-    saddle_at, joined = kernel.saddle_joins(
-        cases, cells, image.reshape(-1), None, 0.5, SaddleRule("mean"), 52
-    )
-    code = kernel._edge_codes(cells, cases, saddle_at, joined)
-    split = kernel._split_edge_codes(cells, cases, saddle_at, joined)
+    edges = kernel_edges(image, 0.5)
+    code, successor, seeds = edges.code, edges.successor, edges.seeds
+    split = edges.split_codes()
     assert np.array_equal(split.take(np.arange(code.size)), code)
-    successor = linking.link_edges(code, cells, 52)
-    seeds = gluing.ring_seeds(cases, code, saddle_at)
-    assert np.array_equal(seeds, gluing.ring_seeds(cases, split, saddle_at))
+    assert np.array_equal(seeds, gluing.ring_seeds(edges.cases, split, edges.saddle_at))
     buffer = gluing.cycle_buffer(code.size, seeds.size)
-    linking.link_edges(split, cells, 52, out=buffer[: code.size])
+    linking.link_edges(split, edges.cells, 52, out=buffer[: code.size])
     assert np.array_equal(buffer[: code.size], successor)
     for got, want in zip(
         gluing.glue_linked(buffer, code.size, seeds),

@@ -14,13 +14,11 @@ import numpy as np
 import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
+from kernel_steps import kernel_edges
 
-from marching_squares import SaddleRule, marching_squares
+from marching_squares import marching_squares
 from marching_squares._chunked import Tile, _place_vertices
-from marching_squares._kernel import _edge_codes, _split_edge_codes
-from marching_squares._kernel.cells import crossed_cases, crossed_cells, padded_inside, saddle_joins
-from marching_squares._kernel.gluing import glue_cycles, ring_seeds
-from marching_squares._kernel.linking import link_edges
+from marching_squares._kernel.gluing import glue_cycles
 from marching_squares._kernel.vertices import (
     PlacedVertices,
     edge_pixels,
@@ -32,20 +30,11 @@ from marching_squares._kernel.vertices import (
 
 def rings_of(values, iso=0.5, invalid=None):
     """The kernel's edge codes and ring order for a (tile) image; None if nothing is crossed."""
-    height, width = values.shape
-    inside = padded_inside(values, iso, invalid)
-    cells = crossed_cells(inside)
-    if cells.size == 0:
+    edges = kernel_edges(values, iso, invalid=invalid)
+    if edges is None:
         return None
-    cases = crossed_cases(inside, cells)
-    saddle_at, joined = saddle_joins(
-        cases, cells, values.reshape(-1), invalid, iso, SaddleRule.MEAN, width + 2
-    )
-    code = _edge_codes(cells, cases, saddle_at, joined)
-    order, offsets = glue_cycles(
-        link_edges(code, cells, width + 2), ring_seeds(cases, code, saddle_at)
-    )
-    return code, order, _split_edge_codes(cells, cases, saddle_at, joined)
+    order, _ = glue_cycles(edges.successor, edges.seeds)
+    return edges.code, order, edges.split_codes()
 
 
 def random_image(seed, shape):
