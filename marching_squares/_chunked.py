@@ -61,7 +61,7 @@ from ._kernel.linking import link_edges
 from ._kernel.pixels import VertexPixels
 from ._kernel.vertices import edge_pixels, place_vertices_in_frame, vertex_tables
 from ._optional import import_optional
-from ._rings import ranges, running_sum, vertices_of_rings
+from ._rings import ranges, rings_kept, running_sum
 from ._validation import as_image
 from .contours import Contours
 
@@ -341,8 +341,7 @@ def _tile_pieces(values, invalid, tile, iso, rule, interpolate, pad, keep_flat=F
     # The true border's padding vertices, where pad=False cuts the rings open
     # once they are whole; the tile's internal sides are cut now.
     border = None if pad else on_padding & ~internal
-    lengths = np.diff(offsets)
-    touched = np.zeros(lengths.size, dtype=bool)
+    touched = np.zeros(offsets.size - 1, dtype=bool)
     touched[np.searchsorted(offsets, np.flatnonzero(internal), side="right") - 1] = True
     if not touched.any():
         pixels = _global_pixel_pairs(code.take(order[centre_at]), tile)
@@ -350,9 +349,8 @@ def _tile_pieces(values, invalid, tile, iso, rule, interpolate, pad, keep_flat=F
         return Pieces(*rings, *_no_pieces()[RING_FIELDS:])
     on_centre = np.zeros(len(vertices), dtype=bool)
     on_centre[centre_at] = True
-    in_touched = vertices_of_rings(offsets, touched)
     inner_rings = _inner_rings(
-        vertices, lengths, touched, in_touched, on_centre, code, order, border, tile, keep_flat
+        vertices, offsets, touched, on_centre, code, order, border, tile, keep_flat
     )
     fragments = _fragments(vertices, on_centre, rings, internal, border, tile)
     return Pieces(*inner_rings, *fragments)
@@ -569,13 +567,9 @@ def _fragment_positions(offsets, cut):
     return ranges(starts, lengths), piece_offsets
 
 
-def _inner_rings(
-    vertices, lengths, touched, in_touched, on_centre, code, order, border, tile, keep_flat
-):
+def _inner_rings(vertices, offsets, touched, on_centre, code, order, border, tile, keep_flat):
     """The rings that no internal side cuts, finished (:func:`_finished`)."""
-    kept = ~in_touched
-    offsets = np.zeros((~touched).sum() + 1, dtype=np.int64)
-    np.cumsum(lengths[~touched], out=offsets[1:])
+    kept, offsets = rings_kept(offsets, ~touched)
     kept_on_centre = on_centre[kept]
     original = np.flatnonzero(on_centre & kept)
     pixels = _global_pixel_pairs(code.take(order[original]), tile)

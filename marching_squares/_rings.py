@@ -18,7 +18,7 @@ __all__ = [
     "ranges",
     "successors",
     "ring_of_vertex",
-    "vertices_of_rings",
+    "rings_kept",
     "signed_areas",
     "zero_area_rings",
     "zero_areas_and_lattice_keys",
@@ -108,22 +108,30 @@ def rings_taken(vertices, offsets, rings) -> tuple[np.ndarray, np.ndarray]:
     return vertices.take(picked, axis=0), np.concatenate([[0], np.cumsum(lengths)]).astype(np.int64)
 
 
-def vertices_of_rings(offsets, rings) -> np.ndarray:
-    """Which vertices lie on the rings that the boolean mask `rings` marks.
+def rings_kept(offsets, keep) -> tuple[np.ndarray, np.ndarray]:
+    """Which vertices lie on the rings that the boolean mask `keep` marks,
+    and the offsets of those rings alone.
 
-    ``rings[ring_of_vertex(offsets)]``, made without the int64 ring index
-    of every vertex: each ring's flag repeated over its vertices.
-    ``np.repeat`` holds the GIL, but fills a whole ring at a time, so its
-    time goes mostly with the rings, not the vertices: on 2,300 rings of
-    352,000 vertices, a twentieth of the time of the ring-index route.
+    The vertex mask is ``keep[ring_of_vertex(offsets)]``, made without the
+    int64 ring index of every vertex: each ring's flag repeated over its
+    vertices.  ``np.repeat`` holds the GIL, but fills a whole ring at a
+    time, so its time goes mostly with the rings, not the vertices: on
+    2,300 rings of 352,000 vertices, a twentieth of the time of the
+    ring-index route.
 
     Examples
     --------
-    >>> vertices_of_rings(np.array([0, 2, 2, 3, 6]), np.array([True, True, False, True])).tolist()
-    [True, True, False, True, True, True]
+    >>> offsets, keep = np.array([0, 2, 2, 3, 6]), np.array([True, True, False, True])
+    >>> on_kept, kept_offsets = rings_kept(offsets, keep)
+    >>> on_kept.tolist(), kept_offsets.tolist()
+    ([True, True, False, True, True, True], [0, 2, 2, 5])
     """
     offsets = np.asarray(offsets, dtype=np.int64)
-    return np.repeat(np.asarray(rings, dtype=bool), offsets[1:] - offsets[:-1])
+    keep = np.asarray(keep, dtype=bool)
+    lengths = offsets[1:] - offsets[:-1]
+    kept_offsets = np.zeros(np.count_nonzero(keep) + 1, dtype=np.int64)
+    np.cumsum(lengths[keep], out=kept_offsets[1:])
+    return np.repeat(keep, lengths), kept_offsets
 
 
 def ring_of_vertex(offsets) -> np.ndarray:

@@ -72,8 +72,8 @@ from ._rings import (
     at_inside_pixel,
     ranges,
     reversed_order,
+    rings_kept,
     successors,
-    vertices_of_rings,
     zero_areas_and_lattice_keys,
 )
 from ._validation import as_flag, as_image, as_iso, threshold_scalar
@@ -801,6 +801,5 @@ def _glue(successor):
     keep = lengths >= 3
     if keep.all():
         return order, offsets
-    order = order[vertices_of_rings(offsets, keep)]
-    new_offsets = np.concatenate([[0], np.cumsum(lengths[keep])])
-    return order, new_offsets
+    on_kept, kept_offsets = rings_kept(offsets, keep)
+    return order[on_kept], kept_offsets

@@ -65,9 +65,9 @@ from ._rings import (
     require_closed,
     reversed_order,
     ring_of_vertex,
+    rings_kept,
     rings_taken,
     signed_areas,
-    vertices_of_rings,
     zero_area_rings,
 )
 from .hierarchy import hierarchy_of, shape_index
@@ -545,9 +545,8 @@ def _without_repeats(coords, offsets, cyclic):
 
 def _select_rings(coords, offsets, keep):
     """The rings `keep` (a boolean mask) of flat rings."""
-    lengths = np.diff(offsets)
-    points = _as_complex(coords)[vertices_of_rings(offsets, keep)]
-    return _as_pairs(points), np.concatenate([[0], np.cumsum(lengths[keep])]).astype(np.int64)
+    on_kept, kept_offsets = rings_kept(offsets, keep)
+    return _as_pairs(_as_complex(coords)[on_kept]), kept_offsets
 
 
 def _rounded_polygons(coords, ring_offsets, polygon_offsets, precision):

@@ -20,9 +20,9 @@ from marching_squares._rings import (
     require_closed,
     reversed_order,
     ring_of_vertex,
+    rings_kept,
     signed_areas,
     successors,
-    vertices_of_rings,
 )
 
 ring_lengths = st.lists(st.integers(min_value=1, max_value=7), min_size=0, max_size=8)
@@ -57,13 +57,16 @@ def test_ring_of_vertex_names_the_ring(lengths):
 
 
 @given(st.lists(st.integers(min_value=0, max_value=7), min_size=0, max_size=8), st.data())
-def test_vertices_of_rings_marks_the_vertices_of_marked_rings(lengths, data):
+def test_rings_kept_marks_the_vertices_and_offsets_of_kept_rings(lengths, data):
     """Empty rings included: their mark must not leak onto the next ring."""
     marks = data.draw(st.lists(st.booleans(), min_size=len(lengths), max_size=len(lengths)))
     expected = [mark for length, mark in zip(lengths, marks, strict=True) for _ in range(length)]
-    got = vertices_of_rings(offsets_of(lengths), np.array(marks, dtype=bool))
-    assert got.dtype == bool
-    assert got.tolist() == expected
+    kept_lengths = [length for length, mark in zip(lengths, marks, strict=True) if mark]
+    on_kept, kept_offsets = rings_kept(offsets_of(lengths), np.array(marks, dtype=bool))
+    assert on_kept.dtype == bool
+    assert on_kept.tolist() == expected
+    assert kept_offsets.dtype == np.int64
+    assert kept_offsets.tolist() == offsets_of(kept_lengths).tolist()
 
 
 @given(ring_lengths)
