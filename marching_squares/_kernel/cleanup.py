@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._exact import EPS, UNDERFLOW, rational_orientation
-from .._rings import ring_of_vertex, rings_taken, successors, zero_area_rings
+from .._rings import ring_of_vertex, rings_kept, rings_taken, successors, zero_area_rings
 
 __all__ = [
     "centre_positions",
@@ -457,11 +457,10 @@ def tidy_rings(vertices, offsets):
     if candidates.size == 0:
         # Usually nothing turns back (the bands' re-linking removed what it
         # made): only rings too short or of zero area go.
-        lengths = np.diff(offsets)
-        dropped = (lengths < 3) | zero_area_rings(vertices, offsets)
+        dropped = (np.diff(offsets) < 3) | zero_area_rings(vertices, offsets)
         if not dropped.any():
             return None, offsets
-        return _without_rings(lengths, dropped)
+        return rings_kept(offsets, ~dropped)
     linked = remove_spikes(vertices, successors(offsets), candidates)
     ring = ring_of_vertex(offsets)
     keep = linked >= 0
@@ -477,10 +476,3 @@ def tidy_rings(vertices, offsets):
         return None, offsets
     counts = counts[counts > 0]
     return keep, np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
-
-
-def _without_rings(lengths, dropped):
-    """``(keep, offsets)`` of :func:`tidy_rings` when the `dropped` rings go
-    whole and nothing else is removed."""
-    keep = np.repeat(~dropped, lengths)
-    return keep, np.concatenate([[0], np.cumsum(lengths[~dropped])]).astype(np.int64)
